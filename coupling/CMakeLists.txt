@@ -9,7 +9,7 @@ if(SEAFLOOD_COUPLING_SOURCES)
   target_link_libraries(seaflood_coupling
     PUBLIC seaflood_seakeeping
     PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
-            SUNDIALS::sunlinsoldense NLopt::nlopt)
+            SUNDIALS::sunlinsoldense NLopt::nlopt Threads::Threads)
   if(TARGET seaflood_ns)
     target_link_libraries(seaflood_coupling PUBLIC seaflood_ns)
   endif()

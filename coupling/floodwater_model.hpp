@@ -36,6 +36,12 @@ class FloodwaterModel {
 
   virtual std::size_t state_size() const { return 0; }
   virtual void initial_state(Eigen::Ref<Eigen::VectorXd> /*s*/) const {}
+  // A typical magnitude of each state in its unit (e.g. a compartment's floodable volume
+  // in m^3): the ODE's absolute tolerance of a state is the motions' one times this, so
+  // that a volume is held to the same relative accuracy as a motion, not to 1e-7 m^3.
+  virtual std::vector<double> state_scales() const {
+    return std::vector<double>(state_size(), 1.0);
+  }
 
   // x: ship displacement (sway, heave in m; roll, pitch, yaw in rad) at t, v its rate;
   // s: the model's states, sdot: their derivatives (written by the model).

@@ -87,6 +87,20 @@ void QuasiStaticFloodwater::initial_state(Eigen::Ref<Eigen::VectorXd> s) const {
   for (std::size_t c = 0; c < initial_.size(); ++c) s(static_cast<Eigen::Index>(c)) = initial_[c];
 }
 
+std::vector<double> QuasiStaticFloodwater::state_scales() const {
+  std::vector<double> scales;
+  for (const auto& c : compartments_.compartments) scales.push_back(c.floodable_volume);
+  for (const auto& o : compartments_.openings) {
+    double v = 0.0;
+    for (const int c : o.compartment) {
+      if (c >= 0)
+        v = std::max(v, compartments_.compartments[static_cast<std::size_t>(c)].floodable_volume);
+    }
+    scales.push_back(v > 0.0 ? v : 1.0);
+  }
+  return scales;
+}
+
 double QuasiStaticFloodwater::sea_head(double t, const Eigen::Vector3d& earth) const {
   if (options_.wave.components.empty()) return 0.0;
   double r = 1.0;

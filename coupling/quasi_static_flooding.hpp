@@ -52,6 +52,9 @@ class QuasiStaticFloodwater final : public FloodwaterModel {
 
   std::size_t state_size() const override;
   void initial_state(Eigen::Ref<Eigen::VectorXd> s) const override;
+  // Floodable volume of each compartment; for an opening's volume integral, that of the
+  // larger compartment it joins.
+  std::vector<double> state_scales() const override;
   FloodwaterLoads loads(double t, const seakeeping::Vector5d& x, const seakeeping::Vector5d& v,
                         Eigen::Ref<const Eigen::VectorXd> s,
                         Eigen::Ref<Eigen::VectorXd> sdot) override;

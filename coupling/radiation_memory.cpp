@@ -3,10 +3,15 @@
 #include "coupling/radiation_memory.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
+#include <functional>
 #include <limits>
 #include <nlopt.hpp>
 #include <stdexcept>
+#include <thread>
+#include <utility>
 
 namespace seaflood::coupling {
 
@@ -169,11 +174,33 @@ struct FitProblem {
   int order = 2;
 };
 
+// s^j, j = 1 .. order - 1, of every frequency (the numerator's basis before 1/Q).
+std::vector<cd> numerator_powers(const FitProblem& p) {
+  const int np = p.order - 1;
+  std::vector<cd> pw(p.s.size() * static_cast<std::size_t>(std::max(np, 0)));
+  for (std::size_t i = 0; i < p.s.size(); ++i) {
+    cd sp = p.s[i];
+    for (int j = 0; j < np; ++j) {
+      pw[i * static_cast<std::size_t>(np) + static_cast<std::size_t>(j)] = sp;
+      sp *= p.s[i];
+    }
+  }
+  return pw;
+}
+
+// The quadratic factor s^2 + a s + b of pole pair m from its parameters (log zeta,
+// log wn^2): a = 2 zeta wn, b = wn^2. Parametrised by the damping ratio so that its
+// lower bound keeps every pole pair damped (see StateSpaceOptions::min_damping_ratio).
+std::pair<double, double> pair_factor(const std::vector<double>& x, std::size_t m) {
+  const double b = std::exp(x[m + 1]);
+  return {2.0 * std::exp(x[m]) * std::sqrt(b), b};
+}
+
 // Q(s) coefficients (ascending, monic) from the quadratic factors (a_m, b_m).
 std::vector<double> denominator(const std::vector<double>& x) {
   std::vector<double> q{1.0};
   for (std::size_t m = 0; m + 1 < x.size(); m += 2) {
-    const double a = std::exp(x[m]), b = std::exp(x[m + 1]);
+    const auto [a, b] = pair_factor(x, m);
     std::vector<double> r(q.size() + 2, 0.0);
     for (std::size_t i = 0; i < q.size(); ++i) {
       r[i] += b * q[i];
@@ -193,22 +220,23 @@ cd poly(const std::vector<double>& c, cd s) {
 
 // For a given denominator the numerator is linear: least squares. Returns the squared
 // relative error and the numerator (ascending, c[0] = 0).
-double solve_numerator(const FitProblem& p, const std::vector<double>& x,
-                       std::vector<double>* num) {
+double solve_numerator(const FitProblem& p, const std::vector<cd>& powers,
+                       const std::vector<double>& x, std::vector<double>* num) {
   const auto q = denominator(x);
   const int np = p.order - 1;  // s^1 .. s^{n-1}
   const auto nf = static_cast<Eigen::Index>(p.s.size());
   Eigen::MatrixXd m(2 * nf, np);
   Eigen::VectorXd rhs(2 * nf);
   for (Eigen::Index i = 0; i < nf; ++i) {
-    const cd si = p.s[i];
-    const cd qi = poly(q, si);
-    cd sp = si;
+    const cd qi = poly(q, p.s[i]);
+    // 1/Q once per frequency, by hand: std::complex division goes through the slow
+    // C99 Annex G routine (__divdc3), which took a fifth of the fit. Q has no zero on
+    // the imaginary axis (Hurwitz by construction).
+    const cd inv = std::conj(qi) / std::norm(qi);
     for (int j = 0; j < np; ++j) {
-      const cd phi = sp / qi;
+      const cd phi = powers[static_cast<std::size_t>(i * np + j)] * inv;
       m(i, j) = phi.real();
       m(nf + i, j) = phi.imag();
-      sp *= si;
     }
     rhs(i) = p.data[i].real();
     rhs(nf + i) = p.data[i].imag();
@@ -222,15 +250,20 @@ double solve_numerator(const FitProblem& p, const std::vector<double>& x,
   return std::isfinite(r2) ? r2 / p.data_norm2 : 1e30;
 }
 
+struct Objective {
+  const FitProblem* p;
+  std::vector<cd> powers;
+};
+
 double objective(unsigned, const double* x, double*, void* data) {
-  const auto* p = static_cast<const FitProblem*>(data);
-  const std::vector<double> xs(x, x + p->order);
-  return solve_numerator(*p, xs, nullptr);
+  const auto* o = static_cast<const Objective*>(data);
+  const std::vector<double> xs(x, x + o->p->order);
+  return solve_numerator(*o->p, o->powers, xs, nullptr);
 }
 
 // A start: pole pairs with damping ratio zeta at the given (scaled) natural frequencies.
 void add_pair(std::vector<double>& x, double wn, double zeta) {
-  x.push_back(std::log(2.0 * zeta * wn));
+  x.push_back(std::log(zeta));
   x.push_back(std::log(wn * wn));
 }
 
@@ -240,7 +273,7 @@ struct Fitted {
 };
 
 Fitted fit_order(const FitProblem& p, const std::vector<double>& previous, double w_lo, double w_hi,
-                 int max_eval) {
+                 const StateSpaceOptions& o) {
   std::vector<std::vector<double>> starts;
   const int pairs = p.order / 2;
   for (int i = 0; i < 5; ++i) {
@@ -260,26 +293,27 @@ Fitted fit_order(const FitProblem& p, const std::vector<double>& previous, doubl
   }
   std::vector<double> lb(p.order), ub(p.order);
   for (int m = 0; m < pairs; ++m) {
-    lb[2 * m] = std::log(1e-3 * w_lo);
-    ub[2 * m] = std::log(20.0 * w_hi);
+    lb[2 * m] = std::log(o.min_damping_ratio);
+    ub[2 * m] = std::log(20.0);  // real poles up to a ratio of ~1600
     lb[2 * m + 1] = 2.0 * std::log(0.1 * w_lo);
-    ub[2 * m + 1] = 2.0 * std::log(10.0 * w_hi);
+    ub[2 * m + 1] = 2.0 * std::log(o.max_pole_frequency * w_hi);
   }
   Fitted best;
+  Objective obj{&p, numerator_powers(p)};
   for (auto& x : starts) {
     for (int i = 0; i < p.order; ++i) x[i] = std::clamp(x[i], lb[i], ub[i]);
     nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(p.order));
     opt.set_lower_bounds(lb);
     opt.set_upper_bounds(ub);
-    opt.set_min_objective(&objective, const_cast<FitProblem*>(&p));
+    opt.set_min_objective(&objective, &obj);
     opt.set_xtol_rel(1e-7);
     opt.set_ftol_rel(1e-10);
-    opt.set_maxeval(max_eval);
+    opt.set_maxeval(o.max_evaluations);
     double f = 0.0;
     try {
       opt.optimize(x, f);
     } catch (const std::exception&) {
-      f = objective(0, x.data(), nullptr, const_cast<FitProblem*>(&p));  // keep the last point
+      f = objective(0, x.data(), nullptr, &obj);  // keep the last point
     }
     if (f < best.err2) best = {x, f};
   }
@@ -294,7 +328,7 @@ PairFit realise(const FitProblem& p, const Fitted& f, int row, int col, double w
   r.order = p.order;
   r.relative_error = std::sqrt(f.err2);
   std::vector<double> num;
-  solve_numerator(p, f.x, &num);
+  solve_numerator(p, numerator_powers(p), f.x, &num);
   const auto q = denominator(f.x);
   const int n = p.order;
   // Companion form in scaled time w_ref t; scaled back: a = w_ref A_c, b = w_ref e_n.
@@ -308,7 +342,7 @@ PairFit realise(const FitProblem& p, const Fitted& f, int row, int col, double w
   for (int j = 0; j < n; ++j) r.c(j) = scale * num[j];
   r.max_pole_real = -std::numeric_limits<double>::infinity();
   for (int m = 0; m < n / 2; ++m) {
-    const double a = std::exp(f.x[2 * m]), b = std::exp(f.x[2 * m + 1]);
+    const auto [a, b] = pair_factor(f.x, 2 * static_cast<std::size_t>(m));
     const cd disc = std::sqrt(cd(a * a - 4.0 * b, 0.0));
     for (const cd root : {0.5 * (-a + disc), 0.5 * (-a - disc)}) {
       r.poles.push_back(w_ref * root);
@@ -344,8 +378,80 @@ Matrix5cd RadiationStateSpace::response(double omega) const {
 
 namespace {
 
-// The fit of every entry about the point h above O, carried back to O.
-RadiationStateSpace fit_about(const RadiationData& data, const StateSpaceOptions& o, double h) {
+// One entry's fit, of increasing order until the target is met.
+PairFit fit_entry(const RadiationData& data, const std::vector<Matrix5cd>& resp, int j, int k,
+                  double peak, const StateSpaceOptions& o) {
+  const std::size_t nw = data.omegas.size();
+  // Scales: frequency of the peak |K| and the peak itself.
+  std::size_t ipk = 0;
+  for (std::size_t w = 0; w < nw; ++w) {
+    if (std::abs(resp[w](j, k)) > std::abs(resp[ipk](j, k))) ipk = w;
+  }
+  const double w_ref = data.omegas[ipk];
+  FitProblem p;
+  for (std::size_t w = 0; w < nw; ++w) {
+    p.s.emplace_back(0.0, data.omegas[w] / w_ref);
+    p.data.push_back(resp[w](j, k) / peak);
+    p.data_norm2 += std::norm(p.data.back());
+  }
+  const double w_lo = data.omegas.front() / w_ref, w_hi = data.omegas.back() / w_ref;
+  Fitted best, previous;
+  int best_order = 0;
+  for (int n = 2; n <= o.max_order; n += 2) {
+    p.order = n;
+    const Fitted f = fit_order(p, previous.x, w_lo, w_hi, o);
+    previous = f;
+    if (f.err2 < best.err2) {
+      best = f;
+      best_order = n;
+    }
+    if (std::sqrt(f.err2) <= o.target_error) break;
+  }
+  p.order = best_order;
+  PairFit fit = realise(p, best, j, k, w_ref, peak);
+  fit.target_met = fit.relative_error <= o.target_error;
+  double min_re = std::numeric_limits<double>::infinity();
+  for (std::size_t w = 0; w < nw; ++w) {
+    min_re = std::min(min_re, pair_response(fit, data.omegas[w]).real());
+  }
+  fit.min_real_over_max = min_re / peak;
+  return fit;
+}
+
+// Runs task(i) for i < n on up to `threads` threads (0: the hardware's); each task
+// writes only its own result, so the outcome does not depend on the thread count.
+void run_parallel(std::size_t n, int threads, const std::function<void(std::size_t)>& task) {
+  std::size_t workers = threads > 0 ? static_cast<std::size_t>(threads)
+                                    : std::max(1u, std::thread::hardware_concurrency());
+  workers = std::min(workers, n);
+  if (workers <= 1) {
+    for (std::size_t i = 0; i < n; ++i) task(i);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> errors(workers);
+  std::vector<std::thread> pool;
+  for (std::size_t w = 0; w < workers; ++w) {
+    pool.emplace_back([&, w] {
+      try {
+        for (std::size_t i; (i = next.fetch_add(1)) < n;) task(i);
+      } catch (...) {
+        errors[w] = std::current_exception();
+        next = n;
+      }
+    });
+  }
+  for (auto& t : pool) t.join();
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+}
+
+// The fit of every entry about the point h above O, carried back to O. Entries that the
+// move to P leaves unchanged (neither index roll: K_P = T^-T K T^-1 with T^-1 differing
+// from I only in the roll column) are taken from `about_o` when given.
+RadiationStateSpace fit_about(const RadiationData& data, const StateSpaceOptions& o, double h,
+                              const RadiationStateSpace* about_o = nullptr) {
   const std::size_t nw = data.omegas.size();
   constexpr int kN = seakeeping::kDofs;
   std::vector<Matrix5cd> resp(nw);
@@ -363,49 +469,43 @@ RadiationStateSpace fit_about(const RadiationData& data, const StateSpaceOptions
   for (int j = 0; j < kN; ++j) {
     if (peak(j, j) > 0.0) fitted_dofs.push_back(j);
   }
+  const auto unchanged = [&](int j, int k) {
+    return about_o != nullptr && j != seakeeping::Roll && k != seakeeping::Roll;
+  };
+  // Entries to fit, in row-major order (the order of the realisation's blocks).
+  std::vector<std::pair<int, int>> entries;
   for (int j = 0; j < kN; ++j) {
     for (int k = 0; k < kN; ++k) {
+      if (unchanged(j, k)) {
+        const auto& n = about_o->neglected;
+        if (std::find(n.begin(), n.end(), std::make_pair(j, k)) != n.end()) {
+          ss.neglected.emplace_back(j, k);
+        } else if (peak(j, k) > 0.0) {
+          entries.emplace_back(j, k);
+        }
+        continue;
+      }
       if (peak(j, k) == 0.0) continue;
       if (j != k && peak(j, k) <= o.coupling_threshold * std::sqrt(peak(j, j) * peak(k, k))) {
         ss.neglected.emplace_back(j, k);
         continue;
       }
-      // Scales: frequency of the peak |K| and the peak itself.
-      std::size_t ipk = 0;
-      for (std::size_t w = 0; w < nw; ++w) {
-        if (std::abs(resp[w](j, k)) > std::abs(resp[ipk](j, k))) ipk = w;
-      }
-      const double w_ref = data.omegas[ipk];
-      FitProblem p;
-      for (std::size_t w = 0; w < nw; ++w) {
-        p.s.emplace_back(0.0, data.omegas[w] / w_ref);
-        p.data.push_back(resp[w](j, k) / peak(j, k));
-        p.data_norm2 += std::norm(p.data.back());
-      }
-      const double w_lo = data.omegas.front() / w_ref, w_hi = data.omegas.back() / w_ref;
-      Fitted best, previous;
-      int best_order = 0;
-      for (int n = 2; n <= o.max_order; n += 2) {
-        p.order = n;
-        const Fitted f = fit_order(p, previous.x, w_lo, w_hi, o.max_evaluations);
-        previous = f;
-        if (f.err2 < best.err2) {
-          best = f;
-          best_order = n;
-        }
-        if (std::sqrt(f.err2) <= o.target_error) break;
-      }
-      p.order = best_order;
-      PairFit fit = realise(p, best, j, k, w_ref, peak(j, k));
-      fit.target_met = fit.relative_error <= o.target_error;
-      double min_re = std::numeric_limits<double>::infinity();
-      for (std::size_t w = 0; w < nw; ++w) {
-        min_re = std::min(min_re, pair_response(fit, data.omegas[w]).real());
-      }
-      fit.min_real_over_max = min_re / peak(j, k);
-      ss.fits.push_back(std::move(fit));
+      entries.emplace_back(j, k);
     }
   }
+  ss.fits.resize(entries.size());
+  run_parallel(entries.size(), o.threads, [&](std::size_t i) {
+    const auto [j, k] = entries[i];
+    if (unchanged(j, k)) {
+      for (const auto& f : about_o->fits) {
+        if (f.row == j && f.col == k) {
+          ss.fits[i] = f;
+          return;
+        }
+      }
+    }
+    ss.fits[i] = fit_entry(data, resp, j, k, peak(j, k), o);
+  });
   // Assemble the block-diagonal realisation.
   int states = 0;
   for (const auto& f : ss.fits) states += f.order;
@@ -447,13 +547,6 @@ RadiationStateSpace fit_about(const RadiationData& data, const StateSpaceOptions
   return ss;
 }
 
-// Worst relative error of the entries, and whether every target was met.
-double worst_error(const RadiationStateSpace& ss) {
-  double w = 0.0;
-  for (const auto& f : ss.fits) w = std::max(w, f.relative_error);
-  return w;
-}
-
 }  // namespace
 
 RadiationStateSpace fit_radiation_state_space(const RadiationData& data,
@@ -474,16 +567,18 @@ RadiationStateSpace fit_radiation_state_space(const RadiationData& data,
     den += std::norm(k22);
   }
   if (!(den > 0.0) || num == 0.0) return about_o;
-  RadiationStateSpace about_p = fit_about(data, o, -num / den);
-  // Keep the more nearly passive model (one that cannot put energy into the motion is the
-  // physical one), then the one with the smaller worst entry: about the roll centre wins
-  // for a ship whose sway-roll coupling dominates (prr1-like: margin -0.14 against -0.25,
-  // the roll resonance within 1% of the frequency domain), about O for the shallow box
-  // barge, whose roll centre fit leaves a pole at 0 (margin -7.9).
+  RadiationStateSpace about_p = fit_about(data, o, -num / den, &about_o);
+  // About the roll centre is the better-conditioned fit of the roll damping (the reason
+  // it is made), so it is kept unless it is clearly less passive than the fit about O (a
+  // model that can put energy into the motion is not a physical one). With the damped,
+  // in-band poles of StateSpaceOptions both are nearly passive: prr1-like intact -0.014
+  // about P against -0.007 about O, and about P the small-amplitude roll resonance is
+  // within 1% of the frequency domain where about O it is 4.5% high (the coupled mode's
+  // damping is a small difference of large entries there). Clearly: a margin below
+  // kNearlyPassive, as the earlier unbounded fits gave (about P -7.9 for the box barge).
+  constexpr double kNearlyPassive = -0.05;
   const double mo = about_o.passivity_margin, mp = about_p.passivity_margin;
-  if (mp > mo + 1e-3 || (std::abs(mp - mo) <= 1e-3 && worst_error(about_p) < worst_error(about_o))) {
-    return about_p;
-  }
+  if (mp >= kNearlyPassive || mp > mo) return about_p;
   return about_o;
 }
 

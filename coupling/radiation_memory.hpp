@@ -95,6 +95,18 @@ struct StateSpaceOptions {
   // sqrt(max|K_jj| max|K_kk|); below, it is neglected (listed in the result).
   double coupling_threshold = 0.02;
   int max_evaluations = 3000;  // NLopt evaluations per start
+  // Every fitted pole pair has a damping ratio of at least this, and a natural frequency of
+  // at most max_pole_frequency times the highest database frequency. Unbounded, the fit
+  // placed nearly undamped pairs where the data do not reach (prr1-like intact: K04 had
+  // a pair at 25 rad/s with zeta = 2e-4, K20 one at 3.0 rad/s with zeta = 1e-5); a kernel
+  // K(t) that rings on for minutes is not a ship's, and its ringing held CVODE to 20 ms
+  // steps. The retardation functions of a ship decay within tens of seconds (Cummins 1962;
+  // see retardation_functions() of the same data).
+  double min_damping_ratio = 0.05;
+  double max_pole_frequency = 2.0;
+  // Entries are fitted independently on this many threads (0: the hardware's); the result
+  // does not depend on it.
+  int threads = 0;
   // Fit the kernel about the point P above O on the centreline where the sway-roll
   // coupling is smallest (least squares of K24 over the grid), then carry the model back
   // to O exactly. About O, the damping of the coupled sway-roll mode is a small difference

@@ -68,6 +68,16 @@ std::vector<std::pair<Eigen::Index, Eigen::Index>> radiation_blocks(const Eigen:
   return blocks;
 }
 
+// Index i and fraction s of v between g[i] and g[i + 1] (clamped to the grid's ends; one
+// node: i = 0, s = 0).
+std::pair<std::size_t, double> bracket(const std::vector<double>& g, double v) {
+  if (g.size() < 2 || v <= g.front()) return {0, 0.0};
+  if (v >= g.back()) return {g.size() - 2, 1.0};
+  std::size_t i = 0;
+  while (i + 2 < g.size() && v > g[i + 1]) ++i;
+  return {i, (v - g[i]) / (g[i + 1] - g[i])};
+}
+
 }  // namespace
 
 ShipMotion::ShipMotion(const seakeeping::Hull& hull, const seakeeping::HydroDatabase& db,
@@ -81,29 +91,86 @@ ShipMotion::ShipMotion(const seakeeping::Hull& hull, const seakeeping::HydroData
       wave_loads_(hull, options_.wave_loads) {
   if (!(hull.mass.mass > 0.0))
     throw std::invalid_argument("ShipMotion: the ship's mass must be > 0");
-  const double draft = std::isnan(options_.condition_draft) ? hull.draft : options_.condition_draft;
-  const DatabaseCondition cond =
-      database_condition(db, draft, options_.condition_heel, hull.draft, 1e-9);
-  const RadiationData& data = cond.radiation;
-  // Eq. D.26: generalised mass about O plus the infinite-frequency added mass.
   rigid_mass_ = seakeeping::rigid_body_mass(hull);
-  added_mass_inf_ = data.added_mass_inf;
-  mass_ = rigid_mass_ + added_mass_inf_;
-  if (options_.radiation_memory && options_.radiation_model) {
-    ss_ = *options_.radiation_model;
-  } else if (options_.radiation_memory) {
-    ss_ = fit_radiation_state_space(data, options_.radiation);
+  // The conditions whose coefficients are used: the one held condition, or (database
+  // approach) every condition of the database, each with its own memory model.
+  std::vector<DatabaseCondition> conds;
+  std::vector<RadiationStateSpace> models;
+  if (options_.instantaneous_coefficients) {
+    node_drafts_ = db.drafts;
+    node_heels_ = db.heels_rad;
+    if (!options_.condition_models.empty() &&
+        options_.condition_models.size() != db.drafts.size() * db.heels_rad.size()) {
+      throw std::invalid_argument("ShipMotion: one memory model per database condition needed");
+    }
+    for (std::size_t d = 0; d < db.drafts.size(); ++d) {
+      for (std::size_t h = 0; h < db.heels_rad.size(); ++h) {
+        conds.push_back(database_condition(db, db.drafts[d], db.heels_rad[h], hull.draft, 1e-9));
+        if (options_.radiation_memory) {
+          models.push_back(
+              options_.condition_models.empty()
+                  ? fit_radiation_state_space(conds.back().radiation, options_.radiation)
+                  : options_.condition_models[db.condition_index(d, h)]);
+        }
+      }
+    }
   } else {
-    ss_.a.resize(0, 0);
-    ss_.b.resize(0, kDofs);
-    ss_.c.resize(kDofs, 0);
+    const double draft =
+        std::isnan(options_.condition_draft) ? hull.draft : options_.condition_draft;
+    conds.push_back(database_condition(db, draft, options_.condition_heel, hull.draft, 1e-9));
+    if (options_.radiation_memory) {
+      models.push_back(options_.radiation_model
+                           ? *options_.radiation_model
+                           : fit_radiation_state_space(conds.back().radiation, options_.radiation));
+    }
+  }
+  // All realisations side by side (block-diagonal a, stacked b); each node keeps its c.
+  Eigen::Index states = 0;
+  for (const auto& m : models) states += static_cast<Eigen::Index>(m.states());
+  ss_ = models.size() == 1 ? models.front() : RadiationStateSpace{};
+  if (models.size() != 1) {
+    ss_.a = Eigen::MatrixXd::Zero(states, states);
+    ss_.b = Eigen::MatrixXd::Zero(states, kDofs);
+    ss_.c = Eigen::MatrixXd::Zero(kDofs, states);
+  }
+  Eigen::Index at = 0;
+  for (std::size_t i = 0; i < conds.size(); ++i) {
+    ConditionNode node;
+    node.added_mass_inf = conds[i].radiation.added_mass_inf;
+    if (i < models.size()) {
+      const auto& m = models[i];
+      node.first_state = at;
+      node.states = static_cast<Eigen::Index>(m.states());
+      node.c = m.c;
+      if (models.size() != 1) {
+        ss_.a.block(at, at, node.states, node.states) = m.a;
+        ss_.b.block(at, 0, node.states, kDofs) = m.b;
+        ss_.c.block(0, at, kDofs, node.states) = m.c;
+      }
+      at += node.states;
+    }
+    if (options_.diffraction) {
+      for (const auto& c : wave_.components) {
+        const std::size_t b = heading_index(db, c.heading);
+        node.diffraction.push_back(diffraction_at(db.omegas, conds[i].diffraction[b], c.omega));
+      }
+    }
+    nodes_.push_back(std::move(node));
   }
   if (options_.diffraction) {
     for (const auto& c : wave_.components) {
-      const std::size_t b = heading_index(db, c.heading);
-      diffraction_.push_back({diffraction_at(db.omegas, cond.diffraction[b], c.omega), c.amplitude,
-                              c.omega, c.phase, c.wavenumber, c.heading});
+      diffraction_.push_back({c.amplitude, c.omega, c.phase, c.wavenumber, c.heading});
     }
+  }
+  // Eq. D.26: generalised mass about O plus the infinite-frequency added mass (at the
+  // initial condition for the station keeping's stiffness; per pose in accelerations()).
+  {
+    const Weights w0 =
+        weights_for(std::isnan(options_.condition_draft) ? hull.draft : options_.condition_draft,
+                    options_.condition_heel);
+    added_mass_inf_.setZero();
+    for (int k = 0; k < w0.n; ++k) added_mass_inf_ += w0.w[k] * nodes_[w0.node[k]].added_mass_inf;
+    mass_ = rigid_mass_ + added_mass_inf_;
   }
   const auto& visc = options_.viscous;
   if (visc.kind == ViscousRollDampingOptions::Kind::ikeda) {
@@ -137,6 +204,44 @@ ShipMotion::ShipMotion(const seakeeping::Hull& hull, const seakeeping::HydroData
 
 ShipMotion::~ShipMotion() = default;
 
+std::pair<double, double> ShipMotion::condition_of(const Vector5d& x) const {
+  // As EquilibriumResult::draft: the baseline's depth at x = 0 below the still water,
+  // measured along the ship's vertical.
+  const double c = std::cos(x(Roll)) * std::cos(x(Pitch));
+  return {hull_.draft - x(Heave) / c, x(Roll)};
+}
+
+ShipMotion::Weights ShipMotion::weights_for(double draft, double heel) const {
+  Weights w;
+  if (!options_.instantaneous_coefficients) {
+    w.n = 1;
+    w.node[0] = 0;
+    w.w[0] = 1.0;
+    return w;
+  }
+  const auto [d, sd] = bracket(node_drafts_, draft);
+  const auto [h, sh] = bracket(node_heels_, heel);
+  const std::size_t nh = node_heels_.size();
+  const std::size_t dn = node_drafts_.size() > 1 ? 1 : 0, hn = nh > 1 ? 1 : 0;
+  // Corners (d, h), (d, h+1), (d+1, h), (d+1, h+1), in the condition_index order.
+  for (std::size_t a = 0; a <= dn; ++a) {
+    for (std::size_t b = 0; b <= hn; ++b) {
+      const double wt = (a == 0 ? 1.0 - sd : sd) * (b == 0 ? 1.0 - sh : sh);
+      if (wt == 0.0) continue;
+      w.node[static_cast<std::size_t>(w.n)] = (d + a) * nh + (h + b);
+      w.w[static_cast<std::size_t>(w.n)] = wt;
+      ++w.n;
+    }
+  }
+  return w;
+}
+
+ShipMotion::Weights ShipMotion::weights_at(const Vector5d& x) const {
+  if (!options_.instantaneous_coefficients) return weights_for(0.0, 0.0);
+  const auto [draft, heel] = condition_of(x);
+  return weights_for(draft, heel);
+}
+
 double ShipMotion::ramp(double t) const {
   const double tr = options_.wave_ramp_time;
   if (tr <= 0.0 || t >= tr) return 1.0;
@@ -153,11 +258,21 @@ Vector5d ShipMotion::restoring_and_froude_krylov(double t, const Vector5d& x) {
 }
 
 Vector5d ShipMotion::diffraction(double t, double sway) const {
+  return diffraction(
+      t, sway,
+      weights_for(std::isnan(options_.condition_draft) ? hull_.draft : options_.condition_draft,
+                  options_.condition_heel));
+}
+
+Vector5d ShipMotion::diffraction(double t, double sway, const Weights& wts) const {
   seakeeping::Vector5cd sum = seakeeping::Vector5cd::Zero();
-  for (const auto& c : diffraction_) {
+  for (std::size_t k = 0; k < diffraction_.size(); ++k) {
+    const auto& c = diffraction_[k];
+    seakeeping::Vector5cd force = seakeeping::Vector5cd::Zero();
+    for (int i = 0; i < wts.n; ++i) force += wts.w[i] * nodes_[wts.node[i]].diffraction[k];
     // eta = a cos(K (X cos b - Y sin b) - w t + s): at (0, y) the phase w t - s + K y sin b.
     const double shift = c.wavenumber * sway * std::sin(c.heading);
-    sum += c.force * (c.amplitude * std::polar(1.0, c.omega * t - c.phase + shift));
+    sum += force * (c.amplitude * std::polar(1.0, c.omega * t - c.phase + shift));
   }
   return ramp(t) * sum.real();
 }
@@ -167,10 +282,24 @@ double ShipMotion::viscous_roll_moment(double roll_rate) const {
 }
 
 void ShipMotion::accelerations(double t, const Vector5d& x, const Vector5d& v,
-                               const Vector5d& restoring_fk, const Vector5d& mu,
+                               const Vector5d& restoring_fk, Eigen::Ref<const Eigen::VectorXd> xr,
                                Eigen::Ref<const Eigen::VectorXd> s,
                                Eigen::Ref<Eigen::VectorXd> sdot, Terms& terms) {
-  terms.diff = diffraction(t, x(Sway));
+  const Weights wts = weights_at(x);
+  Vector5d mu = Vector5d::Zero();
+  for (int i = 0; i < wts.n; ++i) {
+    const ConditionNode& node = nodes_[wts.node[i]];
+    if (node.states > 0) mu += wts.w[i] * (node.c * xr.segment(node.first_state, node.states));
+  }
+  const bool held = !options_.instantaneous_coefficients;
+  if (held) {
+    terms.added_mass_inf = added_mass_inf_;
+  } else {
+    terms.added_mass_inf.setZero();
+    for (int i = 0; i < wts.n; ++i)
+      terms.added_mass_inf += wts.w[i] * nodes_[wts.node[i]].added_mass_inf;
+  }
+  terms.diff = diffraction(t, x(Sway), wts);
   terms.w = floodwater_.loads(t, x, v, s, sdot);
   const FloodwaterLoads& w = terms.w;
   Vector5d& radiation = terms.radiation;
@@ -193,14 +322,13 @@ void ShipMotion::accelerations(double t, const Vector5d& x, const Vector5d& v,
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kDofs, 1> ff(nf);
   for (Eigen::Index i = 0; i < nf; ++i) ff(i) = f(free_dofs_[i]);
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kDofs, 1> acc(nf);
-  if (w.mass.isZero(0.0)) {
+  if (held && w.mass.isZero(0.0)) {
     acc = free_mass_inverse_ * ff;
   } else {
+    const Matrix5d total = rigid_mass_ + terms.added_mass_inf + w.mass;
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kDofs, kDofs> m(nf, nf);
     for (Eigen::Index i = 0; i < nf; ++i) {
-      for (Eigen::Index k = 0; k < nf; ++k) {
-        m(i, k) = mass_(free_dofs_[i], free_dofs_[k]) + w.mass(free_dofs_[i], free_dofs_[k]);
-      }
+      for (Eigen::Index k = 0; k < nf; ++k) m(i, k) = total(free_dofs_[i], free_dofs_[k]);
     }
     acc = m.partialPivLu().solve(ff);
   }
@@ -216,14 +344,10 @@ void ShipMotion::rhs(double t, Eigen::Ref<const Eigen::VectorXd> y,
   const auto nw = static_cast<Eigen::Index>(floodwater_.state_size());
   const auto fo = static_cast<Eigen::Index>(flood_offset_);
   const Vector5d restoring_fk = restoring_and_froude_krylov(t, x);
-  Vector5d mu = Vector5d::Zero();
-  if (nr > 0) {
-    const auto xr = y.segment(2 * kDofs, nr);
-    mu = ss_.c * xr;
-    ydot.segment(2 * kDofs, nr) = ss_.a * xr + ss_.b * v;
-  }
+  const auto xr = y.segment(2 * kDofs, nr);
+  if (nr > 0) ydot.segment(2 * kDofs, nr) = ss_.a * xr + ss_.b * v;
   Terms terms;
-  accelerations(t, x, v, restoring_fk, mu, y.segment(fo, nw), ydot.segment(fo, nw), terms);
+  accelerations(t, x, v, restoring_fk, xr, y.segment(fo, nw), ydot.segment(fo, nw), terms);
   const Vector5d& a = terms.a;
   ydot.head<2 * kDofs>().setZero();
   for (int j : free_dofs_) {
@@ -239,7 +363,7 @@ void ShipMotion::rhs(double t, Eigen::Ref<const Eigen::VectorXd> y,
     sample->loads.hydrostatic =
         buoyancy_and_weight(wave_loads_, hull_, seakeeping::IncidentWave{}, t, x);
     sample->loads.wave_excitation = restoring_fk - sample->loads.hydrostatic + terms.diff;
-    sample->loads.radiation = terms.radiation - added_mass_inf_ * a;
+    sample->loads.radiation = terms.radiation - terms.added_mass_inf * a;
     sample->loads.floodwater = terms.w.force - terms.w.mass * a;
     sample->floodwater = floodwater_.outputs(t, x, y.segment(fo, nw));
   }
@@ -257,12 +381,11 @@ void ShipMotion::jacobian(double t, Eigen::Ref<const Eigen::VectorXd> y,
   jac.setZero();
   // The base point, evaluated like every difference below (the same code, so the
   // differences hold only the perturbation).
-  Vector5d mu = Vector5d::Zero();
-  if (nr > 0) mu = ss_.c * y.segment(2 * kDofs, nr);
+  const auto xr = y.segment(2 * kDofs, nr);
   const Vector5d restoring_fk = restoring_and_froude_krylov(t, x);
   Eigen::VectorXd sdot0(nw), sdot(nw), sp = s;
   Terms base, terms;
-  accelerations(t, x, v, restoring_fk, mu, s, sdot0, base);
+  accelerations(t, x, v, restoring_fk, xr, s, sdot0, base);
   // Column of the accelerations and floodwater rates for a perturbation of size d.
   auto difference_column = [&](Eigen::Index col, double d) {
     for (int j : free_dofs_) jac(kDofs + j, col) = (terms.a(j) - base.a(j)) / d;
@@ -274,37 +397,49 @@ void ShipMotion::jacobian(double t, Eigen::Ref<const Eigen::VectorXd> y,
   for (int j = 0; j < kDofs; ++j) {
     Vector5d xp = x;
     xp(j) += inc(j);
-    accelerations(t, xp, v, restoring_and_froude_krylov(t, xp), mu, s, sdot, terms);
+    accelerations(t, xp, v, restoring_and_froude_krylov(t, xp), xr, s, sdot, terms);
     difference_column(j, inc(j));
     Vector5d vp = v;
     vp(j) += inc(kDofs + j);
-    accelerations(t, x, vp, restoring_fk, mu, s, sdot, terms);
+    accelerations(t, x, vp, restoring_fk, xr, s, sdot, terms);
     difference_column(kDofs + j, inc(kDofs + j));
     if (options_.free[static_cast<std::size_t>(j)]) jac(j, kDofs + j) = 1.0;  // x' = v
   }
   for (Eigen::Index k = 0; k < nw; ++k) {
     sp(k) = s(k) + inc(fo + k);
-    accelerations(t, x, v, restoring_fk, mu, sp, sdot, terms);
+    accelerations(t, x, v, restoring_fk, xr, sp, sdot, terms);
     difference_column(fo + k, inc(fo + k));
     sp(k) = s(k);
   }
   if (nr > 0) {
-    // x_r' = A x_r + B v; the memory force -C x_r enters f linearly, and the mass matrix
-    // (with the floodwater's at this state) does not depend on x_r.
+    // x_r' = A x_r + B v; the memory force -C_w x_r (C_w: each node's c times its weight
+    // at this pose) enters f linearly, and the mass matrix (with the floodwater's at this
+    // state) does not depend on x_r.
     jac.block(2 * kDofs, 2 * kDofs, nr, nr) = ss_.a;
     jac.block(2 * kDofs, kDofs, nr, kDofs) = ss_.b;
+    const bool held = !options_.instantaneous_coefficients;
+    Eigen::MatrixXd cw;
+    if (held) {
+      cw = ss_.c;
+    } else {
+      cw = Eigen::MatrixXd::Zero(kDofs, nr);
+      const Weights wts = weights_at(x);
+      for (int i = 0; i < wts.n; ++i) {
+        const ConditionNode& node = nodes_[wts.node[i]];
+        cw.middleCols(node.first_state, node.states) = wts.w[i] * node.c;
+      }
+    }
+    const Matrix5d total = rigid_mass_ + base.added_mass_inf + base.w.mass;
     const auto nf = static_cast<Eigen::Index>(free_dofs_.size());
     Eigen::MatrixXd cf(nf, nr);
     Eigen::MatrixXd m(nf, nf);
     for (Eigen::Index i = 0; i < nf; ++i) {
-      cf.row(i) = ss_.c.row(free_dofs_[i]);
-      for (Eigen::Index k = 0; k < nf; ++k) {
-        m(i, k) = mass_(free_dofs_[i], free_dofs_[k]) + base.w.mass(free_dofs_[i], free_dofs_[k]);
-      }
+      cf.row(i) = cw.row(free_dofs_[i]);
+      for (Eigen::Index k = 0; k < nf; ++k) m(i, k) = total(free_dofs_[i], free_dofs_[k]);
     }
     const Eigen::MatrixXd da =
-        -(base.w.mass.isZero(0.0) ? Eigen::MatrixXd(free_mass_inverse_ * cf)
-                                  : Eigen::MatrixXd(m.partialPivLu().solve(cf)));
+        -(held && base.w.mass.isZero(0.0) ? Eigen::MatrixXd(free_mass_inverse_ * cf)
+                                          : Eigen::MatrixXd(m.partialPivLu().solve(cf)));
     for (Eigen::Index i = 0; i < nf; ++i) {
       jac.block(kDofs + free_dofs_[i], 2 * kDofs, 1, nr) = da.row(i);
     }
@@ -329,6 +464,8 @@ ShipMotionResult ShipMotion::run(const ShipMotionInitial& initial, double t_end,
   out.steps = stats.steps;
   out.rhs_evaluations = stats.rhs_evaluations;
   out.jacobian_evaluations = stats.jacobian_evaluations;
+  out.error_test_failures = stats.error_test_failures;
+  out.convergence_failures = stats.convergence_failures;
   return out;
 }
 
@@ -347,6 +484,16 @@ ShipMotionResult ShipMotion::run(const ShipMotionInitial& initial, double t_end,
   floodwater_.initial_state(y0.tail(nw));
   OdeJacobian jac;
   OdeOptions ode_options = options_.ode;
+  if (ode_options.abs_tol_vector.size() == 0 && nw > 0) {
+    // Motions and radiation states at abs_tol; the floodwater's states at abs_tol times
+    // their scale (FloodwaterModel::state_scales).
+    ode_options.abs_tol_vector = Eigen::VectorXd::Constant(y0.size(), ode_options.abs_tol);
+    const auto scales = floodwater_.state_scales();
+    for (Eigen::Index k = 0; k < nw; ++k) {
+      ode_options.abs_tol_vector(static_cast<Eigen::Index>(flood_offset_) + k) *=
+          scales.at(static_cast<std::size_t>(k));
+    }
+  }
   if (options_.analytic_jacobian) {
     // The analytic Jacobian has exactly A in the radiation block: its independent
     // realisations (diagonal blocks of A) are decoupled in the Newton matrix.
@@ -373,6 +520,9 @@ ShipMotionResult ShipMotion::run(const ShipMotionInitial& initial, double t_end,
   out.steps = ode.steps();
   out.rhs_evaluations = ode.rhs_evaluations();
   out.jacobian_evaluations = ode.jacobian_evaluations();
+  const auto diagnostics = ode.diagnostics();
+  out.error_test_failures = diagnostics.error_test_failures;
+  out.convergence_failures = diagnostics.convergence_failures;
   return out;
 }
 

@@ -113,6 +113,19 @@ struct ShipMotionOptions {
   double station_keeping_period = 0.0;  // s
   double station_keeping_damping = 0.2;
   OdeOptions ode;  // state: x (5), x' (5), radiation states
+  // The database approach (thesis Sec. 6.1; Letizia 1996, Jasionowski 2001): A(inf), the
+  // memory kernel K(t) and the diffraction force at the instantaneous draft and heel,
+  // bilinear between the database's conditions, instead of held at condition_draft/heel.
+  // The memory of each condition is its own state-space model driven by the same velocity,
+  // and the force is their outputs blended with the weights of the current condition:
+  // mu(t) = sum_i w_i(c(t)) int K_i(t - tau) x'(tau) dtau, which is the convolution with the
+  // bilinearly interpolated kernel K(t - tau; c(t)) exactly. The pose must stay inside the
+  // database's drafts and heels (the weights are clamped at its edges; ShipSimulation stops
+  // the run when an output sample leaves them).
+  bool instantaneous_coefficients = false;
+  // Memory model of each database condition, index HydroDatabase::condition_index (fitted
+  // before); empty: fitted here from the untrimmed data.
+  std::vector<RadiationStateSpace> condition_models;
   // BDF's Newton matrix from the structure of the equation (ShipMotion::jacobian) instead of
   // CVODE's difference quotients of the whole right-hand side; false only for checks. The
   // model and the solution are the same (to the solver's tolerance), only cheaper.
@@ -149,6 +162,10 @@ struct ShipMotionResult {
   long steps = 0;
   long rhs_evaluations = 0;       // CVODE's, without those of its difference-quotient Jacobians
   long jacobian_evaluations = 0;  // Jacobians of the Newton matrix
+  // Steps repeated because the local error test failed, and Newton iterations that did
+  // not converge: many of them point to a right-hand side that is not smooth.
+  long error_test_failures = 0;
+  long convergence_failures = 0;
 };
 
 class ShipMotion {
@@ -179,7 +196,11 @@ class ShipMotion {
   Vector5d diffraction(double t, double sway = 0.0) const;
   double viscous_roll_moment(double roll_rate) const;
 
-  const Matrix5d& mass_matrix() const { return mass_; }  // M + A(inf)
+  // M + A(inf) at the held condition (instantaneous_coefficients: at the initial pose).
+  const Matrix5d& mass_matrix() const { return mass_; }
+  // Draft (m above the baseline at x = 0) and heel (rad) of the pose x, as the database
+  // and the equilibrium define them.
+  std::pair<double, double> condition_of(const Vector5d& x) const;
   const Matrix5d& rigid_body_mass() const { return rigid_mass_; }
   const RadiationStateSpace& radiation() const { return ss_; }  // fitted memory model
 
@@ -195,19 +216,35 @@ class ShipMotion {
 
  private:
   struct DiffractionComponent {
-    seakeeping::Vector5cd force;  // per unit amplitude at the component's omega
     double amplitude, omega, phase, wavenumber, heading;
   };
+  // The coefficients of one database condition (held: the one interpolated condition).
+  struct ConditionNode {
+    Matrix5d added_mass_inf = Matrix5d::Zero();
+    std::vector<seakeeping::Vector5cd> diffraction;  // per wave component, per unit amplitude
+    Eigen::Index first_state = 0, states = 0;        // its block of the radiation states
+    Eigen::MatrixXd c;                               // 5 x states: mu_i = c x_r,i
+  };
+  // Bilinear weights of (up to four) nodes at a pose.
+  struct Weights {
+    std::array<std::size_t, 4> node{};
+    std::array<double, 4> w{};
+    int n = 0;
+  };
+  Weights weights_for(double draft, double heel) const;
+  Weights weights_at(const Vector5d& x) const;
+  Vector5d diffraction(double t, double sway, const Weights& wts) const;
   // The generalised force's terms at a state and the free DOFs' accelerations they give.
   struct Terms {
     Vector5d diff, radiation, station;
+    Matrix5d added_mass_inf = Matrix5d::Zero();  // at this pose
     FloodwaterLoads w;
     Vector5d a = Vector5d::Zero();  // acceleration (zero for frozen DOFs)
   };
-  // Terms at (t, x, v, floodwater states s) with F_B+FK + F_G = restoring_fk and the memory
-  // force mu given; writes the floodwater rates into sdot.
+  // Terms at (t, x, v, radiation states xr, floodwater states s) with F_B+FK + F_G =
+  // restoring_fk given; writes the floodwater rates into sdot.
   void accelerations(double t, const Vector5d& x, const Vector5d& v, const Vector5d& restoring_fk,
-                     const Vector5d& mu, Eigen::Ref<const Eigen::VectorXd> s,
+                     Eigen::Ref<const Eigen::VectorXd> xr, Eigen::Ref<const Eigen::VectorXd> s,
                      Eigen::Ref<Eigen::VectorXd> sdot, Terms& terms);
   // ydot from y; `sample` (optional) receives the load breakdown at this state.
   void rhs(double t, Eigen::Ref<const Eigen::VectorXd> y, Eigen::Ref<Eigen::VectorXd> ydot,
@@ -223,6 +260,8 @@ class ShipMotion {
   Matrix5d mass_ = Matrix5d::Zero();
   RadiationStateSpace ss_;
   std::vector<DiffractionComponent> diffraction_;
+  std::vector<ConditionNode> nodes_;  // held: one; instantaneous: every database condition
+  std::vector<double> node_drafts_, node_heels_;  // the instantaneous grid (m, rad)
   double b1_ = 0.0, b2_ = 0.0;
   std::vector<int> free_dofs_;
   Eigen::MatrixXd free_mass_inverse_;  // (M + A(inf)) restricted to the free DOFs, inverted

@@ -1,11 +1,13 @@
 // Set-up and running of a ship case (database, equilibrium, floodwater model, memory fit).
 #include "coupling/ship_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "core/input_error.hpp"
 #include "coupling/database_condition.hpp"
@@ -64,6 +66,59 @@ seakeeping::IncidentWave case_wave(const ShipScenario& sc, double gravity) {
   o.gravity = gravity;
   return seakeeping::irregular_sea(spectrum, o);
 }
+
+namespace {
+
+// The state-space memory of one condition (radiation_memory.hpp), fitted to the
+// frequencies below the first negative diagonal damping only. Negative damping is
+// unphysical (the section BEM's irregular frequencies at high K B); fitted, it made the
+// fit put nearly undamped poles at the irregular frequency (1-10% worse fits, passivity
+// margin -0.12 instead of -0.006 for the damaged prr1-like).
+RadiationStateSpace fit_memory(const RadiationData& data, const ShipScenario& sc,
+                               const std::string& label,
+                               const std::function<void(const std::string&)>& say) {
+  std::size_t usable = data.omegas.size();
+  for (std::size_t w = 0; w < data.omegas.size() && usable == data.omegas.size(); ++w) {
+    for (int j = 0; j < seakeeping::kDofs; ++j) {
+      if (data.damping[w](j, j) < 0.0) usable = w;
+    }
+  }
+  RadiationData fitted = data;
+  if (usable < data.omegas.size()) {
+    if (usable < 4) {
+      throw std::runtime_error(
+          label + ": the damping is negative from the fourth database frequency on (" +
+          std::to_string(data.omegas[usable]) +
+          " rad/s): too few frequencies for the radiation memory fit; check database.omegas");
+    }
+    fitted.omegas.resize(usable);
+    fitted.added_mass.resize(usable);
+    fitted.damping.resize(usable);
+  }
+  StateSpaceOptions so;
+  so.target_error = sc.memory_fit_error;
+  so.max_order = sc.memory_max_order;
+  RadiationStateSpace ss = fit_radiation_state_space(fitted, so);
+  double worst = 0.0;
+  for (const auto& f : ss.fits) worst = std::max(worst, f.relative_error);
+  std::ostringstream m;
+  m << label << ": state-space fit to " << fitted.omegas.size() << " frequencies up to "
+    << fitted.omegas.back() << " rad/s, " << ss.states() << " states, worst entry " << 100.0 * worst
+    << "% (target " << 100.0 * sc.memory_fit_error << "%), passivity margin "
+    << ss.passivity_margin;
+  say(m.str());
+  for (const auto& f : ss.fits) {
+    if (f.target_met) continue;
+    std::ostringstream w;
+    w << label << ": WARNING: entry K" << f.row << f.col << " fits to " << 100.0 * f.relative_error
+      << "% only (order " << f.order
+      << "); check the database frequencies (database.omegas) or raise memory_max_order";
+    say(w.str());
+  }
+  return ss;
+}
+
+}  // namespace
 
 ShipSetup prepare_ship(const ShipScenario& sc, const std::function<void(const std::string&)>& log) {
   auto say = [&](const std::string& s) {
@@ -143,6 +198,23 @@ ShipSetup prepare_ship(const ShipScenario& sc, const std::function<void(const st
     spec.omegas = sc.omegas;
     spec.drafts = {draft};
     spec.heels_rad = {heel};
+    if (sc.coefficients == "instantaneous") {
+      // The grid covers the initial pose as well (a decay starts away from equilibrium).
+      double dd = sc.draft_step_m, dh = sc.heel_step_deg * kDeg;
+      if (!std::isnan(sc.initial_x(Roll)))
+        dh = std::max(dh, 1.25 * std::abs(sc.initial_x(Roll) - heel));
+      if (!std::isnan(sc.initial_x(seakeeping::Heave))) {
+        dd = std::max(dd, 1.25 * std::abs(sc.initial_x(seakeeping::Heave) -
+                                          s.equilibrium.x(seakeeping::Heave)));
+      }
+      if (!(draft - dd > 0.0)) {
+        throw core::InputError(file, 0, "database.draft_step_m",
+                               "the draft step reaches below the keel (equilibrium draft " +
+                                   std::to_string(draft) + " m)");
+      }
+      spec.drafts = {draft - dd, draft, draft + dd};
+      spec.heels_rad = {heel - dh, heel, heel + dh};
+    }
     spec.headings_rad = {heading};
     spec.bem.body_panels = sc.panels;
     spec.bem.rho = s.hull.water_density;
@@ -151,12 +223,16 @@ ShipSetup prepare_ship(const ShipScenario& sc, const std::function<void(const st
     s.database = seakeeping::build_hydro_database(s.hull, spec);
     std::ostringstream m;
     m << "database: " << sc.omegas.size() << " frequencies at draft " << draft << " m, heel "
-      << heel / kDeg << " deg, " << sc.panels << " panels (" << seconds_since(t0) << " s)";
+      << heel / kDeg << " deg";
+    if (sc.coefficients == "instantaneous") {
+      m << " (conditions: drafts " << spec.drafts.front() << " to " << spec.drafts.back()
+        << " m, heels " << spec.heels_rad.front() / kDeg << " to " << spec.heels_rad.back() / kDeg
+        << " deg)";
+    }
+    m << ", " << sc.panels << " panels (" << seconds_since(t0) << " s)";
     say(m.str());
   }
   const DatabaseCondition cond = database_condition(s.database, draft, heel, s.hull.draft, 1e-6);
-  // Negative diagonal damping is unphysical (the section BEM's irregular frequencies at
-  // high K B); it spoils the memory fit and can make the time-domain model unstable.
   for (int j = 0; j < seakeeping::kDofs; ++j) {
     std::vector<double> bad;
     for (std::size_t w = 0; w < cond.radiation.omegas.size(); ++w) {
@@ -170,26 +246,26 @@ ShipSetup prepare_ship(const ShipScenario& sc, const std::function<void(const st
     say(m.str());
   }
   t0 = std::chrono::steady_clock::now();
-  if (sc.radiation_memory) {
-    StateSpaceOptions so;
-    so.target_error = sc.memory_fit_error;
-    so.max_order = sc.memory_max_order;
-    s.memory = fit_radiation_state_space(cond.radiation, so);
-    std::ostringstream m;
-    double worst = 0.0;
-    for (const auto& f : s.memory.fits) worst = std::max(worst, f.relative_error);
-    m << "radiation memory: state-space fit, " << s.memory.states() << " states, worst entry "
-      << 100.0 * worst << "% (target " << 100.0 * sc.memory_fit_error << "%), passivity margin "
-      << s.memory.passivity_margin << " (" << seconds_since(t0) << " s)";
-    say(m.str());
-    for (const auto& f : s.memory.fits) {
-      if (f.target_met) continue;
-      std::ostringstream w;
-      w << "radiation memory: WARNING: entry K" << f.row << f.col << " fits to "
-        << 100.0 * f.relative_error << "% only (order " << f.order
-        << "); check the database frequencies (database.omegas) or raise memory_max_order";
-      say(w.str());
+  if (sc.radiation_memory && sc.coefficients == "instantaneous") {
+    for (std::size_t d = 0; d < s.database.drafts.size(); ++d) {
+      for (std::size_t h = 0; h < s.database.heels_rad.size(); ++h) {
+        const DatabaseCondition c = database_condition(s.database, s.database.drafts[d],
+                                                       s.database.heels_rad[h], s.hull.draft);
+        std::ostringstream label;
+        label << "radiation memory at draft " << c.draft << " m, heel " << c.heel_rad / kDeg
+              << " deg";
+        s.condition_models.push_back(fit_memory(c.radiation, sc, label.str(), say));
+      }
     }
+    std::ostringstream m;
+    m << "radiation memory: " << s.condition_models.size() << " conditions fitted ("
+      << seconds_since(t0) << " s); coefficients follow the instantaneous draft and heel";
+    say(m.str());
+  } else if (sc.radiation_memory) {
+    s.memory = fit_memory(cond.radiation, sc, "radiation memory", say);
+    std::ostringstream m;
+    m << "radiation memory: fitted in " << seconds_since(t0) << " s";
+    say(m.str());
   }
   // Natural roll frequency at the equilibrium: C44 by central differences (the floodwater
   // volumes following the pose as in the equilibrium), inertia M44 + floodwater + A44(w).
@@ -273,13 +349,19 @@ ShipSimulation::ShipSimulation(const ShipSetup& setup, const seakeeping::Inciden
   o.condition_draft = setup.equilibrium.draft;
   o.condition_heel = setup.equilibrium.x(Roll);
   o.radiation_memory = sc.radiation_memory;
-  if (sc.radiation_memory) o.radiation_model = setup.memory;
+  o.instantaneous_coefficients = sc.coefficients == "instantaneous";
+  if (sc.radiation_memory && o.instantaneous_coefficients) {
+    o.condition_models = setup.condition_models;
+  } else if (sc.radiation_memory) {
+    o.radiation_model = setup.memory;
+  }
   o.diffraction = sc.diffraction;
   o.free = sc.free;
   o.wave_ramp_time = sc.waves.ramp;
   o.station_keeping_period = sc.station_keeping_period;
   o.station_keeping_damping = sc.station_keeping_damping;
   o.ode.rel_tol = sc.rel_tol;
+  o.ode.abs_tol = sc.abs_tol;
   if (sc.viscous_roll == "ikeda") {
     o.viscous.kind = ViscousRollDampingOptions::Kind::ikeda;
     o.viscous.omega = sc.ikeda_omega ? *sc.ikeda_omega
@@ -304,6 +386,24 @@ ShipMotionResult ShipSimulation::run(const std::function<void(const ShipMotionSa
       initial_, setup_.scenario.end_time, setup_.scenario.output_every,
       [&](const ShipMotionSample& s) {
         observer(s);
+        if (setup_.scenario.coefficients == "instantaneous") {
+          // The coefficients are interpolated, not extrapolated: stop where the database ends.
+          const auto& db = setup_.database;
+          const auto [draft, heel] = motion_->condition_of(s.x);
+          const double tol = 1e-6;
+          if (!std::isfinite(draft) || !std::isfinite(heel) || draft < db.drafts.front() - tol ||
+              draft > db.drafts.back() + tol || heel < db.heels_rad.front() - tol ||
+              heel > db.heels_rad.back() + tol) {
+            std::ostringstream m;
+            m << "at t = " << s.t << " s the ship left the database's conditions (drafts "
+              << db.drafts.front() << " to " << db.drafts.back() << " m, heels "
+              << db.heels_rad.front() / kDeg << " to " << db.heels_rad.back() / kDeg
+              << " deg): draft " << draft << " m, heel " << heel / kDeg
+              << " deg; widen database.draft_step_m / heel_step_deg";
+            throw std::runtime_error(m.str());
+          }
+          return;
+        }
         const double dd = s.x(seakeeping::Heave) - eq.x(seakeeping::Heave);
         const double dh = s.x(Roll) - eq.x(Roll);
         if (!std::isfinite(dd) || !std::isfinite(dh) || std::abs(dd) > limits_.draft_margin ||

@@ -29,7 +29,9 @@ struct ShipSetup {
   FloodedCondition flood;         // how the floodwater's volumes follow the pose
   EquilibriumResult equilibrium;  // calm water, with the floodwater
   seakeeping::HydroDatabase database;
-  RadiationStateSpace memory;       // fitted at the equilibrium's condition
+  RadiationStateSpace memory;  // fitted at the equilibrium's condition
+  // coefficients = "instantaneous": one model per database condition (condition_index).
+  std::vector<RadiationStateSpace> condition_models;
   double natural_roll_omega = 0.0;  // rad/s, estimated at the equilibrium (restoring by
                                     // finite differences, inertia with A44 at that frequency)
   double roll_restoring = 0.0;      // N m / rad, dM/dphi at the equilibrium (with floodwater)

@@ -65,6 +65,13 @@ ShipScenario read_ship_scenario(const std::filesystem::path& file,
   if (s.memory_max_order < 2 || s.memory_max_order > 20 || s.memory_max_order % 2 != 0) {
     db.fail("memory_max_order", "an even order from 2 to 20");
   }
+  s.coefficients = db.string_or("coefficients", s.coefficients);
+  if (s.coefficients != "equilibrium" && s.coefficients != "instantaneous") {
+    db.fail("coefficients", "unknown '" + s.coefficients + "' (equilibrium | instantaneous)");
+  }
+  s.draft_step_m = db.positive_or("draft_step_m", s.draft_step_m);
+  s.heel_step_deg = db.positive_or("heel_step_deg", s.heel_step_deg);
+  if (s.heel_step_deg > 20.0) db.fail("heel_step_deg", "a heel step up to 20 deg");
   db.reject_unknown_keys();
 
   if (const auto f = root.optional_table("floodwater")) {
@@ -196,6 +203,7 @@ ShipScenario read_ship_scenario(const std::filesystem::path& file,
   s.end_time = t.positive("end");
   s.output_every = t.positive_or("output_every", s.output_every);
   s.rel_tol = t.positive_or("rel_tol", s.rel_tol);
+  s.abs_tol = t.positive_or("abs_tol", s.abs_tol);
   if (s.output_every > s.end_time) t.fail("output_every", "longer than the run");
   t.reject_unknown_keys();
   root.reject_unknown_keys();
@@ -234,7 +242,9 @@ std::string resolved_toml(const ShipScenario& s) {
   o << "panels = " << s.panels << "\n"
     << "memory_fit_error = " << s.memory_fit_error
     << "   # target relative L2 error of each state-space entry of K(iw)\n"
-    << "memory_max_order = " << s.memory_max_order << "\n\n"
+    << "memory_max_order = " << s.memory_max_order << "\n"
+    << "coefficients = \"" << s.coefficients << "\"   # equilibrium | instantaneous\n"
+    << "draft_step_m = " << s.draft_step_m << "\nheel_step_deg = " << s.heel_step_deg << "\n\n"
     << "[floodwater]\n"
     << "model = \"" << s.floodwater << "\"   # none | frozen | quasi_static\n";
   if (s.compartments) {
@@ -292,7 +302,8 @@ std::string resolved_toml(const ShipScenario& s) {
   o << "radiation_memory = " << (s.radiation_memory ? "true" : "false") << "\n"
     << "diffraction = " << (s.diffraction ? "true" : "false") << "\n\n"
     << "[time]\nend = " << s.end_time << "   # s\noutput_every = " << s.output_every
-    << "\nrel_tol = " << s.rel_tol << "\n";
+    << "\nrel_tol = " << s.rel_tol << "\nabs_tol = " << s.abs_tol
+    << "   # m, rad, m/s, rad/s, radiation states, m^3\n";
   return o.str();
 }
 

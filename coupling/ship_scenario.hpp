@@ -37,6 +37,15 @@ struct ShipScenario {
   int panels = 30;
   double memory_fit_error = 0.01;  // target relative L2 error of each state-space entry
   int memory_max_order = 10;       // even, per entry
+  // "equilibrium": A(inf), memory and diffraction interpolated at the floating equilibrium
+  // and held (the linearisation of RAO and decay studies); "instantaneous": the thesis's
+  // database approach, interpolated at the current draft and heel between the conditions
+  // equilibrium +- draft_step_m and +- heel_step_deg (a 3 x 3 database, one memory fit
+  // each; the steps grow to 1.25 times an initial offset from the equilibrium), or those
+  // of the database read from `database_path`.
+  std::string coefficients = "equilibrium";
+  double draft_step_m = 0.5;
+  double heel_step_deg = 5.0;
   // Floodwater.
   std::string floodwater = "none";  // none | frozen | quasi_static
   std::optional<std::filesystem::path> compartments;
@@ -61,7 +70,13 @@ struct ShipScenario {
   // Time.
   double end_time = 100.0;    // s
   double output_every = 0.1;  // s
-  double rel_tol = 1e-7;
+  // CVODE's tolerances. The absolute one is in the states' own SI units (m, rad, m/s,
+  // rad/s; the radiation states have the units of the velocities; floodwater volumes m^3).
+  // 1e-7 is far below any motion studied (the small-amplitude RAO checks use 0.01 m
+  // waves) and 1e-6 relative moves the RAOs by < 1e-4; tighter, the steps were held by
+  // the absolute error of states near zero, not by the motion (docs/architecture.md).
+  double rel_tol = 1e-6;
+  double abs_tol = 1e-7;
 };
 
 // Reads a ship case after the `--set key=value` overrides; paths are relative to the case

@@ -88,7 +88,9 @@ int run_ship(const fs::path& case_file, const fs::path& out, const std::vector<s
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   std::ostringstream done;
   done << "reached t = " << end << " s: " << stats.steps << " CVODE steps, "
-       << stats.rhs_evaluations << " right-hand sides, " << wall << " s wall";
+       << stats.rhs_evaluations << " right-hand sides, " << stats.jacobian_evaluations
+       << " Jacobians, " << stats.error_test_failures << " error-test and "
+       << stats.convergence_failures << " convergence failures, " << wall << " s wall";
   say(done.str());
   core::write_text_atomically(out / "run.log", log.str());
   std::cerr << (terminal ? "" : "") << "seaflood run: wrote " << out.string()

@@ -140,3 +140,24 @@ TEST(CliShip, RaoSweepResumesWithoutRecomputingFinishedFrequencies) {
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("database.omegas"), std::string::npos) << r.output;
 }
+
+// The database approach (`database.coefficients = "instantaneous"`) on the free barge as it
+// floods: the water sinks it below the database's deepest draft (equilibrium + 5 cm), and
+// the run must stop there with the reason and the rows before it, not extrapolate.
+TEST(CliShip, InstantaneousCoefficientsStopWhereTheDatabaseEnds) {
+  const auto d = fresh("seaflood-cli-ship-instantaneous");
+  const auto r = run("run " + kScen + "box-barge-flooding-quasistatic.toml --set time.end=300" +
+                     " --set 'motion.free=[\"heave\",\"roll\",\"pitch\"]'" +
+                     " --set 'database.coefficients=\"instantaneous\"'" +
+                     " --set database.draft_step_m=0.05 --set 'database.omegas=\"0.5:10:0.5\"'" +
+                     " --set database.memory_fit_error=0.05 --out " + d.string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("left the database's conditions (drafts 0.45 to 0.55 m"),
+            std::string::npos)
+      << r.output;
+  std::ifstream in(d / "motions.csv");
+  std::size_t rows = 0;
+  for (std::string l; std::getline(in, l);) ++rows;
+  EXPECT_GT(rows, 100u);  // the flooding before the stop, every 0.5 s
+  EXPECT_LT(rows, 600u);
+}
