@@ -4,7 +4,15 @@
 #
 #   bench/zhou-vs-interfoam.sh [END]        END = end time in s (default 2.5)
 #
-# Env: SEAFLOOD (default build/tools/seaflood, as tools/build makes it), KEEP=1 keeps the temp dir.
+# Then compares the monitors H1, H2 (water heights at x = 2.725, 2.228 m), P1 (right-wall
+# pressure at z = 0.16 m, Pa) and the surge front of the two codes on a common time grid
+# (tools/compare_zhou.py: RMS and max difference, peaks and their times, overlay plot).
+# interFoam samples them with the probes of bench/interfoam-zhou/system/monitors.
+#
+# Env: SEAFLOOD (default build/tools/seaflood, as tools/build makes it), KEEP=1 keeps the temp dir,
+#      OUT=DIR keeps seaflood-monitors.csv, interfoam/postProcessing/, the logs and
+#      compare.{png,csv,json} in DIR (e.g. results/validation/zhou-vs-interfoam).
+#      PYTHON (default /usr/bin/python3, with numpy and matplotlib).
 # Needs: apt-get install -y openfoam  (interFoam, blockMesh, setFields on PATH).
 # Only the solvers are timed (not blockMesh/setFields). The two runs are serial,
 # one after the other, so they do not compete for cores.
@@ -14,6 +22,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
 END=${1:-2.5}
 SEAFLOOD=${SEAFLOOD:-$root/build/tools/seaflood}
+PYTHON=${PYTHON:-/usr/bin/python3}   # with numpy and matplotlib
 CELLS=$((161 * 90))
 
 # Debian's binaries are on PATH but need the environment (WM_PROJECT_DIR etc.) to find
@@ -73,7 +82,7 @@ printf 'ratio seaflood/interFoam: wall %.3f, steps %.3f, us/(cell*step) %.3f\n' 
 # ---- surge front on the floor at the written times (alpha > 0.5, bottom row) -
 echo
 echo "surge front x (m) at written times: interFoam (leading face of the last bottom-row cell with alpha>0.5) vs seaflood monitor"
-python3 - "$case_dir" "$sf_out/monitors.csv" <<'PY'
+"$PYTHON" - "$case_dir" "$sf_out/monitors.csv" <<'PY'
 import os, re, sys, csv
 case, mon = sys.argv[1], sys.argv[2]
 rows = list(csv.DictReader(open(mon)))
@@ -91,3 +100,16 @@ for d in times:
     ts, xs = sf_front(float(d))
     print(f"  t = {float(d):5.2f} s   interFoam {xf:6.3f}   seaflood {xs:6.3f} (t = {ts:.3f})")
 PY
+
+# ---- monitors H1, H2, P1, front: seaflood - interFoam ------------------------
+cmp_out=${OUT:-$work/compare}
+if [ -n "${OUT:-}" ]; then
+    mkdir -p "$OUT"
+    rm -rf "$OUT/interfoam"
+    mkdir -p "$OUT/interfoam"
+    cp -r "$case_dir/postProcessing" "$case_dir/log.interFoam" "$OUT/interfoam/"
+    cp "$sf_out/monitors.csv" "$OUT/seaflood-monitors.csv"
+    cp "$work/log.seaflood" "$OUT/log.seaflood"
+fi
+echo
+"$PYTHON" "$root/tools/compare_zhou.py" --seaflood "$sf_out/monitors.csv" --interfoam "$case_dir" --out "$cmp_out"

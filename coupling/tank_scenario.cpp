@@ -193,8 +193,11 @@ TankScenario read_tank_scenario(const std::filesystem::path& file,
       s.pressure_solver = ns::PressureSolverKind::kCholmod;
     } else if (solver == "cg") {
       s.pressure_solver = ns::PressureSolverKind::kConjugateGradient;
+    } else if (solver == "cg_mg") {
+      // CG with an aggregation-multigrid V-cycle (ns/aggregation_multigrid.hpp): large 3-D.
+      s.pressure_solver = ns::PressureSolverKind::kMultigridConjugateGradient;
     } else {
-      n->fail("pressure_solver", "unknown solver '" + solver + "' (cholmod | cg)");
+      n->fail("pressure_solver", "unknown solver '" + solver + "' (cholmod | cg | cg_mg)");
     }
     const auto vof = n->string_or("vof_scheme", "cicsam");
     if (vof == "cicsam") {
@@ -203,6 +206,16 @@ TankScenario read_tank_scenario(const std::filesystem::path& file,
       s.vof_scheme = ns::CicsamAdvection::FaceScheme::kHric;
     } else {
       n->fail("vof_scheme", "unknown scheme '" + vof + "' (cicsam | hric)");
+    }
+    // Time integration of the volume fraction: explicit, or the Crank-Nicolson of Eq. 5.13
+    // (ns/cicsam.hpp; docs/validation/ns.md compares them).
+    const auto vof_time = n->string_or("vof_time", "explicit");
+    if (vof_time == "explicit") {
+      s.vof_time = ns::CicsamAdvection::TimeScheme::kExplicit;
+    } else if (vof_time == "crank_nicolson") {
+      s.vof_time = ns::CicsamAdvection::TimeScheme::kCrankNicolson;
+    } else {
+      n->fail("vof_time", "unknown time scheme '" + vof_time + "' (explicit | crank_nicolson)");
     }
     n->reject_unknown_keys();
   }
@@ -317,6 +330,7 @@ ns::NsCase TankScenario::ns_case() const {
   c.time_step = time_step;
   c.pressure_solver = pressure_solver;
   c.vof_scheme = vof_scheme;
+  c.vof_time = vof_time;
   const auto boxes = water;
   c.initial_water = [boxes](const Eigen::Vector3d& p) {
     for (const auto& b : boxes) {
@@ -477,10 +491,13 @@ std::string resolved_toml(const TankScenario& s) {
     << "max_step = " << s.time_step.max_step << "\n"
     << "min_step = " << s.time_step.min_step << "\n"
     << "fixed_step = " << s.time_step.fixed_step << "\n"
-    << "pressure_solver = \""
-    << (s.pressure_solver == ns::PressureSolverKind::kCholmod ? "cholmod" : "cg") << "\"\n"
+    << "pressure_solver = \"" << ns::pressure_solver_name(s.pressure_solver) << "\"\n"
     << "vof_scheme = \""
-    << (s.vof_scheme == ns::CicsamAdvection::FaceScheme::kHric ? "hric" : "cicsam") << "\"\n\n"
+    << (s.vof_scheme == ns::CicsamAdvection::FaceScheme::kHric ? "hric" : "cicsam") << "\"\n"
+    << "vof_time = \""
+    << (s.vof_time == ns::CicsamAdvection::TimeScheme::kCrankNicolson ? "crank_nicolson"
+                                                                      : "explicit")
+    << "\"   # explicit | crank_nicolson (Eq. 5.13)\n\n"
     << "[time]\n"
     << "end = " << s.end_time << "\n\n"
     << "[output]\n"

@@ -69,6 +69,7 @@ struct TankScenario {
   ns::TimeStepControl time_step;
   ns::PressureSolverKind pressure_solver = ns::PressureSolverKind::kCholmod;
   ns::CicsamAdvection::FaceScheme vof_scheme = ns::CicsamAdvection::FaceScheme::kCicsam;
+  ns::CicsamAdvection::TimeScheme vof_time = ns::CicsamAdvection::TimeScheme::kExplicit;
   double end_time = 1.0;          // s
   double output_every = 0.01;     // s, monitors.csv
   double vtk_every = 0.0;         // s, 0 = no VTK

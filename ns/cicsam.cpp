@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace seaflood::ns {
 
@@ -36,8 +37,8 @@ double hric_normalised_face_value(double alpha_tilde_donor, double courant_donor
 }
 
 CicsamAdvection::CicsamAdvection(const RectilinearGrid& grid, const FaceTopology& faces,
-                                 FaceScheme scheme)
-    : grid_(grid), faces_(faces), scheme_(scheme) {
+                                 FaceScheme scheme, TimeScheme time_scheme)
+    : grid_(grid), faces_(faces), scheme_(scheme), time_scheme_(time_scheme) {
   const int n = grid.cell_count();
   volume_.resize(n);
   for (int c = 0; c < n; ++c) {
@@ -54,6 +55,14 @@ CicsamAdvection::CicsamAdvection(const RectilinearGrid& grid, const FaceTopology
 
 void CicsamAdvection::advance(const std::array<Eigen::VectorXd, 3>& velocity, double dt,
                               Eigen::VectorXd& alpha, const OpenBoundaryValues* open) {
+  donor_courant_and_gradient(velocity, dt, alpha);
+  face_fluxes(velocity, dt, alpha, open);
+  if (time_scheme_ == TimeScheme::kCrankNicolson) crank_nicolson_fluxes(alpha);
+  limit_and_update(alpha);
+}
+
+void CicsamAdvection::donor_courant_and_gradient(const std::array<Eigen::VectorXd, 3>& velocity,
+                                                 double dt, const Eigen::VectorXd& alpha) {
   const RectilinearGrid& g = grid_;
   const int n = g.cell_count();
 
@@ -87,9 +96,18 @@ void CicsamAdvection::advance(const std::array<Eigen::VectorXd, 3>& velocity, do
       if (x_hi > x_lo) gradient_(axis, c) = (a_hi - a_lo) / (x_hi - x_lo);
     }
   }
+}
+
+void CicsamAdvection::face_fluxes(const std::array<Eigen::VectorXd, 3>& velocity, double dt,
+                                  const Eigen::VectorXd& alpha, const OpenBoundaryValues* open) {
+  const RectilinearGrid& g = grid_;
+  const bool implicit = time_scheme_ == TimeScheme::kCrankNicolson;
+  implicit_faces_.clear();
 
   // Face fluxes (volume of water crossing in +axis direction over dt): first-order upwind
-  // and the CICSAM minus upwind difference.
+  // and the CICSAM minus upwind difference. For Crank-Nicolson each interior face with flow
+  // is also listed with its weight kappa_f of Eq. (B.23), alpha_f = (1 - kappa_f) alpha_D +
+  // kappa_f alpha_A, which crank_nicolson_fluxes() applies to alpha^{n+1}.
   for (int axis = 0; axis < 3; ++axis) {
     const auto dims = g.face_dims(axis);
     const int other1 = (axis + 1) % 3, other2 = (axis + 2) % 3;
@@ -112,7 +130,8 @@ void CicsamAdvection::advance(const std::array<Eigen::VectorXd, 3>& velocity, do
           const int upper = faces_.upper_cell(axis, i, j, k);
           if (kind == FaceKind::kOpen) {
             // What leaves carries the donor's alpha; what enters, the outside's: air through
-            // an atmospheric side, water below the level through a hydrostatic one.
+            // an atmospheric side, water below the level through a hydrostatic one. (Explicit
+            // upwind in both time schemes: the open faces have no acceptor for the limiter.)
             const int inside = lower >= 0 ? lower : upper;
             const bool outflow = (lower >= 0) == (volume_flux > 0.0);
             double alpha_in = 0.0;
@@ -128,8 +147,22 @@ void CicsamAdvection::advance(const std::array<Eigen::VectorXd, 3>& velocity, do
           const double alpha_d = alpha[donor];
           const double alpha_a = alpha[acceptor];
           low[f] = volume_flux * alpha_d;
+          // kappa_f of Eq. (B.23) for the Crank-Nicolson sweeps; upwind (0) unless set below.
+          double kappa = 0.0;
+          auto list_implicit = [&] {
+            if (implicit && volume_flux != 0.0) {
+              implicit_faces_.push_back(
+                  {axis, f, donor, acceptor, forward, std::abs(volume_flux), kappa});
+            }
+          };
+          if (scheme_ == FaceScheme::kUpwind) {
+            list_implicit();
+            continue;
+          }
           if (scheme_ == FaceScheme::kDownwind) {
             anti[f] = volume_flux * (alpha_a - alpha_d);
+            kappa = 1.0;
+            list_implicit();
             continue;
           }
           // Upwind value: the structured neighbour behind the donor, or Eq. (B.30).
@@ -144,7 +177,10 @@ void CicsamAdvection::advance(const std::array<Eigen::VectorXd, 3>& velocity, do
             alpha_u = std::clamp(alpha_a - 2.0 * gradient_(axis, donor) * da, 0.0, 1.0);
           }
           const double span = alpha_a - alpha_u;
-          if (std::abs(span) < 1e-12) continue;                     // no interface here: upwind
+          if (std::abs(span) < 1e-12) {  // no interface here: upwind
+            list_implicit();
+            continue;
+          }
           const double alpha_tilde_d = (alpha_d - alpha_u) / span;  // Eq. (B.21)
           // Eqs. (B.28)-(B.29): (1 + cos 2 psi) / 2 = cos^2 psi, psi the angle between the
           // interface normal and the donor-acceptor direction (this axis).
@@ -161,8 +197,80 @@ void CicsamAdvection::advance(const std::array<Eigen::VectorXd, 3>& velocity, do
           // Eq. (B.22) inverted (equivalent to Eqs. B.23-B.24).
           const double alpha_f = alpha_u + alpha_tilde_f * span;
           anti[f] = volume_flux * (alpha_f - alpha_d);
+          // Eq. (B.24); outside [0, 1) the scheme is upwind (and at alpha_tilde_D = 1 the
+          // donor and acceptor agree, so any weight gives the same face value).
+          if (alpha_tilde_d >= 0.0 && alpha_tilde_d < 1.0) {
+            kappa = std::clamp((alpha_tilde_f - alpha_tilde_d) / (1.0 - alpha_tilde_d), 0.0, 1.0);
+          }
+          list_implicit();
         }
   }
+}
+
+// Eq. (5.13) on one step. The face value (alpha_f^n + alpha_f^{n+1}) / 2 makes the update
+// implicit; with kappa_f frozen at t^n (Ubbink and Issa 1999; CICSAM's NVD switches make the
+// weights non-smooth functions of alpha, and re-evaluating them at alpha^{n+1} would make
+// the system nonlinear) it is the linear system
+//   alpha^{n+1} + dt/(2V) sum_f E_f alpha_f(alpha^{n+1}) = alpha^n - dt/(2V) sum_f E_f alpha_f^n
+// (open faces explicit upwind), solved by Jacobi fixed-point sweeps rather than a sparse
+// factorisation: the sweep operator has infinity norm dt/(2V) sum_f |E_f| = Co (Eq. 5.15,
+// with kappa_f in [0, 1]), so each sweep gains at least a factor Co (at the usual limit 0.25:
+// 15-18 sweeps to kSweepTolerance on the unit tests' squares, 8 on the Zhou dam break), each
+// is one pass over the listed faces, and the first two sweeps are already forward Euler and
+// Heun's second-order step. The sweeps only produce the face
+// values; the update itself stays in flux form, so the volume is kept whatever the
+// convergence. The Crank-Nicolson flux minus the explicit upwind one is then the
+// antidiffusive flux of the limiter, which keeps alpha bounded as in the explicit scheme.
+void CicsamAdvection::crank_nicolson_fluxes(const Eigen::VectorXd& alpha) {
+  solve_crank_nicolson(alpha);
+  const Eigen::VectorXd& next = iterate_;
+  for (const ImplicitFace& f : implicit_faces_) {
+    const double old_face = (1.0 - f.kappa) * alpha[f.donor] + f.kappa * alpha[f.acceptor];
+    const double new_face = (1.0 - f.kappa) * next[f.donor] + f.kappa * next[f.acceptor];
+    const double volume_flux = f.forward ? f.volume : -f.volume;  // signed along +axis
+    antidiffusive_flux_[f.axis][f.face] =
+        volume_flux * (0.5 * (old_face + new_face) - alpha[f.donor]);
+  }
+}
+
+void CicsamAdvection::solve_crank_nicolson(const Eigen::VectorXd& alpha) {
+  const RectilinearGrid& g = grid_;
+  // The right-hand side: alpha^n less the open faces' flux and half the interior faces'
+  // flux at t^n.
+  explicit_part_ = alpha;
+  for_each_open_face(g, faces_, [&](const OpenFace& of) {
+    if (of.kind != FaceKind::kOpen) return;
+    const double q = low_flux_[of.axis][of.face];
+    if (of.lower >= 0) explicit_part_[of.lower] -= q / volume_[of.lower];
+    if (of.upper >= 0) explicit_part_[of.upper] += q / volume_[of.upper];
+  });
+  for (const ImplicitFace& f : implicit_faces_) {
+    const double half =
+        0.5 * f.volume * ((1.0 - f.kappa) * alpha[f.donor] + f.kappa * alpha[f.acceptor]);
+    explicit_part_[f.donor] -= half / volume_[f.donor];
+    explicit_part_[f.acceptor] += half / volume_[f.acceptor];
+  }
+  iterate_ = alpha;
+  last_sweeps_ = 0;
+  last_sweep_change_ = 0.0;
+  while (last_sweeps_ < kMaxSweeps) {
+    next_iterate_ = explicit_part_;
+    for (const ImplicitFace& f : implicit_faces_) {
+      const double half =
+          0.5 * f.volume * ((1.0 - f.kappa) * iterate_[f.donor] + f.kappa * iterate_[f.acceptor]);
+      next_iterate_[f.donor] -= half / volume_[f.donor];
+      next_iterate_[f.acceptor] += half / volume_[f.acceptor];
+    }
+    ++last_sweeps_;
+    last_sweep_change_ = (next_iterate_ - iterate_).lpNorm<Eigen::Infinity>();
+    std::swap(iterate_, next_iterate_);
+    if (last_sweep_change_ <= kSweepTolerance) break;
+  }
+}
+
+void CicsamAdvection::limit_and_update(Eigen::VectorXd& alpha) {
+  const RectilinearGrid& g = grid_;
+  const int n = g.cell_count();
 
   // Low-order solution and the Zalesak (1979) limiter on the antidiffusive fluxes.
   alpha_low_ = alpha;

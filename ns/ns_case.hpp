@@ -34,6 +34,9 @@ struct NsCase {
   TimeStepControl time_step;
   // Face values of the volume-fraction transport: CICSAM (thesis App. B.7) or HRIC.
   CicsamAdvection::FaceScheme vof_scheme = CicsamAdvection::FaceScheme::kCicsam;
+  // Time discretisation of the volume fraction: explicit (the default), or Crank-Nicolson
+  // as in the thesis (Eq. 5.13; see CicsamAdvection::TimeScheme).
+  CicsamAdvection::TimeScheme vof_time = CicsamAdvection::TimeScheme::kExplicit;
   PressureSolverKind pressure_solver = PressureSolverKind::kCholmod;
   double pressure_tolerance = 1e-10;  // relative residual, conjugate gradient only
 };

@@ -1,11 +1,14 @@
 // CHOLMOD and preconditioned-CG pressure solvers (see pressure_solver.hpp).
 #include "ns/pressure_solver.hpp"
 
+#include "ns/aggregation_multigrid.hpp"
+
 #include <cholmod.h>
 
 #include <Eigen/IterativeLinearSolvers>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -133,12 +136,95 @@ class ConjugateGradientPressureSolver final : public PressureSolver {
   long iterations_ = 0;
 };
 
+// Conjugate gradient (Hestenes-Stiefel, the preconditioned form of Saad 2003, Alg. 9.1)
+// with one aggregation-multigrid V-cycle as the preconditioner. The hierarchy is rebuilt
+// for every solve, because the coefficients 1/rho_f change with alpha each step; its cost
+// is that of a few iterations. The iteration count of a V-cycle-preconditioned CG grows
+// only slowly with the grid, where an incomplete Cholesky's grows like the grid's
+// condition number's square root (about N^(1/3) in 3-D).
+class MultigridConjugateGradientPressureSolver final : public PressureSolver {
+ public:
+  explicit MultigridConjugateGradientPressureSolver(double tolerance) : tolerance_(tolerance) {}
+
+  void solve(const Eigen::SparseMatrix<double>& matrix, const Eigen::VectorXd& rhs,
+             Eigen::VectorXd& solution) override {
+    const Eigen::Index n = rhs.size();
+    if (solution.size() != n) solution.setZero(n);
+    const double rhs_norm = rhs.norm();
+    iterations_ = 0;
+    if (rhs_norm == 0.0) {
+      solution.setZero();
+      return;
+    }
+    preconditioner_.setup(matrix);
+    residual_.noalias() = rhs - matrix * solution;
+    const double target = tolerance_ * rhs_norm;
+    double residual_norm = residual_.norm();
+    if (residual_norm <= target) return;
+    preconditioner_.apply(residual_, preconditioned_);
+    direction_ = preconditioned_;
+    double rz = residual_.dot(preconditioned_);
+    // Far beyond what a convergent V-cycle needs (tens of iterations).
+    const long max_iterations = std::max<long>(200, static_cast<long>(std::sqrt(n)));
+    while (iterations_ < max_iterations) {
+      ++iterations_;
+      product_.noalias() = matrix * direction_;
+      const double curvature = direction_.dot(product_);
+      if (!(curvature > 0.0)) {
+        throw std::runtime_error(
+            "multigrid conjugate gradient: p^T A p <= 0; the pressure matrix is not positive "
+            "definite");
+      }
+      const double step = rz / curvature;
+      solution.noalias() += step * direction_;
+      residual_.noalias() -= step * product_;
+      residual_norm = residual_.norm();
+      if (residual_norm <= target) return;
+      preconditioner_.apply(residual_, preconditioned_);
+      const double rz_next = residual_.dot(preconditioned_);
+      direction_ = preconditioned_ + (rz_next / rz) * direction_;
+      rz = rz_next;
+    }
+    throw std::runtime_error("multigrid conjugate gradient: no convergence in " +
+                             std::to_string(iterations_) + " iterations (relative residual " +
+                             std::to_string(residual_norm / rhs_norm) + ")");
+  }
+
+  std::string name() const override { return "cg_mg"; }
+  long statistic() const override { return iterations_; }
+
+ private:
+  double tolerance_;
+  AggregationMultigrid preconditioner_;
+  Eigen::VectorXd residual_, preconditioned_, direction_, product_;
+  long iterations_ = 0;
+};
+
 }  // namespace
 
 std::unique_ptr<PressureSolver> make_pressure_solver(PressureSolverKind kind,
                                                      double relative_tolerance) {
-  if (kind == PressureSolverKind::kCholmod) return std::make_unique<CholmodPressureSolver>();
-  return std::make_unique<ConjugateGradientPressureSolver>(relative_tolerance);
+  switch (kind) {
+    case PressureSolverKind::kCholmod:
+      return std::make_unique<CholmodPressureSolver>();
+    case PressureSolverKind::kConjugateGradient:
+      return std::make_unique<ConjugateGradientPressureSolver>(relative_tolerance);
+    case PressureSolverKind::kMultigridConjugateGradient:
+      return std::make_unique<MultigridConjugateGradientPressureSolver>(relative_tolerance);
+  }
+  throw std::invalid_argument("make_pressure_solver: unknown kind");
+}
+
+std::string pressure_solver_name(PressureSolverKind kind) {
+  switch (kind) {
+    case PressureSolverKind::kCholmod:
+      return "cholmod";
+    case PressureSolverKind::kConjugateGradient:
+      return "cg";
+    case PressureSolverKind::kMultigridConjugateGradient:
+      return "cg_mg";
+  }
+  return "?";
 }
 
 }  // namespace seaflood::ns

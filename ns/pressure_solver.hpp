@@ -1,7 +1,8 @@
 // Linear solvers for the pressure equation of the projection, behind one interface: a
 // SuiteSparse CHOLMOD direct solve that keeps its symbolic analysis while the matrix
-// pattern (grid and solid mask) is unchanged, and Eigen's conjugate gradient with an
-// incomplete-Cholesky preconditioner for grids too large to factorise.
+// pattern (grid and solid mask) is unchanged, and two preconditioned conjugate gradients
+// for grids too large to factorise: Eigen's, with its incomplete Cholesky, and one with an
+// aggregation-multigrid V-cycle (aggregation_multigrid.hpp), the one for large 3-D grids.
 #pragma once
 
 #include <Eigen/Sparse>
@@ -11,7 +12,14 @@
 
 namespace seaflood::ns {
 
-enum class PressureSolverKind { kCholmod, kConjugateGradient };
+// kConjugateGradient: Eigen's ConjugateGradient with Eigen::IncompleteCholesky (case-file
+// name "cg"); kMultigridConjugateGradient: CG preconditioned by one aggregation-multigrid
+// V-cycle ("cg_mg"). Both start from the solution vector passed in, which the projection
+// fills with the previous step's pressure (a warm start).
+enum class PressureSolverKind { kCholmod, kConjugateGradient, kMultigridConjugateGradient };
+
+// The case-file name of a kind ("cholmod", "cg", "cg_mg").
+std::string pressure_solver_name(PressureSolverKind kind);
 
 class PressureSolver {
  public:
@@ -28,7 +36,8 @@ class PressureSolver {
   virtual long statistic() const = 0;
 };
 
-// relative_tolerance applies to the conjugate gradient only (relative residual norm).
+// relative_tolerance applies to the iterative solvers only: the relative residual
+// |b - A x| / |b| at which they stop.
 std::unique_ptr<PressureSolver> make_pressure_solver(PressureSolverKind kind,
                                                      double relative_tolerance = 1e-10);
 

@@ -38,7 +38,7 @@ Solver::Solver(NsCase ns_case)
     : case_(std::move(ns_case)),
       faces_(case_.grid, case_.boundaries),
       fields_(case_.grid),
-      cicsam_(case_.grid, faces_, case_.vof_scheme),
+      cicsam_(case_.grid, faces_, case_.vof_scheme, case_.vof_time),
       momentum_(case_.grid, faces_, case_.boundaries),
       projection_(case_.grid, faces_,
                   make_pressure_solver(case_.pressure_solver, case_.pressure_tolerance)) {

@@ -148,6 +148,16 @@ TEST(TankScenario, OpenSideSchemeAndLoadMonitorsReadAndEvaluate) {
   EXPECT_EQ(s.boundaries.kind[1], seaflood::ns::BoundaryKind::kHydrostatic);
   EXPECT_DOUBLE_EQ(s.boundaries.level[1], 0.5);
   EXPECT_EQ(s.vof_scheme, seaflood::ns::CicsamAdvection::FaceScheme::kHric);
+  EXPECT_EQ(s.vof_time, seaflood::ns::CicsamAdvection::TimeScheme::kExplicit);  // the default
+  {
+    std::string cn = kOpenSide;
+    cn.replace(cn.find("vof_scheme = \"hric\""), 19, "vof_time = \"crank_nicolson\"");
+    const auto c = read_tank_scenario(write_case("cn.toml", cn));
+    EXPECT_EQ(c.vof_time, seaflood::ns::CicsamAdvection::TimeScheme::kCrankNicolson);
+    EXPECT_EQ(c.ns_case().vof_time, seaflood::ns::CicsamAdvection::TimeScheme::kCrankNicolson);
+    const auto r = read_tank_scenario(write_case("cn-resolved.toml", resolved_toml(c)));
+    EXPECT_EQ(r.vof_time, seaflood::ns::CicsamAdvection::TimeScheme::kCrankNicolson);
+  }
   ASSERT_EQ(s.solids.size(), 1u);
   const std::vector<std::string> columns{"left.fx", "left.fz", "left.my", "w.volume",
                                          "w.xc",    "w.zc",    "sea.q",   "sea.qw"};
@@ -183,6 +193,8 @@ TEST(TankScenario, OpenSideBadInputNamesFileLineKey) {
     return text;
   };
   expect_error(with("vof_scheme = \"hric\"", "vof_scheme = \"plic\""), 17, "numerics.vof_scheme");
+  expect_error(with("vof_scheme = \"hric\"", "vof_scheme = \"hric\"\nvof_time = \"rk4\""), 18,
+               "numerics.vof_time");
   expect_error(with("x_max_level = 0.5\n", ""), 7, "boundaries.x_max");
   expect_error(with("x_max = \"hydrostatic\"", "x_max = \"no_slip\""), 8, "boundaries.x_max_level");
   expect_error(with("x_max_level = 0.5", "x_max_level = 1.5"), 8, "boundaries.x_max_level");

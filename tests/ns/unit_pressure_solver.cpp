@@ -1,5 +1,7 @@
-// The two pressure solvers (CHOLMOD, preconditioned CG) must give the same projection, and
-// the projected velocity must be discretely divergence-free (thesis Eq. 5.12).
+// The pressure solvers (CHOLMOD; CG with incomplete Cholesky; CG with an aggregation-multigrid
+// V-cycle) must give the same projection, and the projected velocity must be discretely
+// divergence-free (thesis Eq. 5.12).
+#include "ns/aggregation_multigrid.hpp"
 #include "ns/face_topology.hpp"
 #include "ns/mixture.hpp"
 #include "ns/projection.hpp"
@@ -8,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 namespace seaflood::ns {
 namespace {
@@ -52,14 +55,16 @@ double max_divergence(const ProjectionSetup& s) {
   return worst;
 }
 
-// Closed 2-D tank with an obstacle; 3-D tank with an open top: both solvers, same answer.
-class SolversAgree : public ::testing::TestWithParam<bool> {};
+// Closed 2-D tank with an obstacle; 3-D tank with an open top: CHOLMOD and each iterative
+// solver, same answer.
+class SolversAgree : public ::testing::TestWithParam<std::tuple<bool, PressureSolverKind>> {};
 
 TEST_P(SolversAgree, OnTheSameProjection) {
-  const bool three_d = GetParam();
+  const auto [three_d, iterative_kind] = GetParam();
   auto grid = three_d ? RectilinearGrid::uniform({0, 0, 0}, {1, 0.6, 1}, {14, 9, 12})
                       : RectilinearGrid::uniform({0, 0, 0}, {1, 1, 1}, {40, 1, 30});
   grid.set_solid(20, 0, 3);
+  grid.set_solid(5, 0, 4);
   DomainBoundaries boundaries;
   if (three_d) boundaries[Side::kZMax] = BoundaryKind::kAtmosphere;
   if (three_d) boundaries[Side::kYMin] = BoundaryKind::kNoSlipWall;
@@ -68,7 +73,7 @@ TEST_P(SolversAgree, OnTheSameProjection) {
   PressureProjection cholmod(direct.grid, direct.faces,
                              make_pressure_solver(PressureSolverKind::kCholmod));
   PressureProjection cg(iterative.grid, iterative.faces,
-                        make_pressure_solver(PressureSolverKind::kConjugateGradient, 1e-14));
+                        make_pressure_solver(iterative_kind, 1e-14));
   Eigen::VectorXd p_direct = Eigen::VectorXd::Zero(grid.cell_count());
   Eigen::VectorXd p_iterative = p_direct;
   cholmod.project(direct.mixture, dt, direct.velocity, p_direct);
@@ -85,7 +90,76 @@ TEST_P(SolversAgree, OnTheSameProjection) {
   EXPECT_LT(max_divergence(iterative), 1e-7);
 }
 
-INSTANTIATE_TEST_SUITE_P(TwoAndThreeD, SolversAgree, ::testing::Values(false, true));
+INSTANTIATE_TEST_SUITE_P(
+    TwoAndThreeD, SolversAgree,
+    ::testing::Combine(::testing::Values(false, true),
+                       ::testing::Values(PressureSolverKind::kConjugateGradient,
+                                         PressureSolverKind::kMultigridConjugateGradient)));
+
+// A 3-D dam-break system big enough for a real hierarchy (32 x 16 x 16 with a box on the
+// floor, density ratio 1000, open top): the multigrid CG meets CHOLMOD at the tolerance the
+// solver runs at (1e-10 relative residual), in few iterations, and a warm start from the
+// answer costs none.
+TEST(MultigridConjugateGradient, MatchesCholmodOnA3DDamBreakWithABox) {
+  auto grid = RectilinearGrid::uniform({0, 0, 0}, {2, 1, 1}, {32, 16, 16});
+  for (int i = 20; i < 23; ++i)
+    for (int j = 6; j < 10; ++j)
+      for (int k = 0; k < 3; ++k) grid.set_solid(i, j, k);
+  DomainBoundaries boundaries;
+  boundaries[Side::kZMax] = BoundaryKind::kAtmosphere;
+  ProjectionSetup direct(grid, boundaries), iterative(grid, boundaries);
+  PressureProjection cholmod(direct.grid, direct.faces,
+                             make_pressure_solver(PressureSolverKind::kCholmod));
+  auto mg_solver = make_pressure_solver(PressureSolverKind::kMultigridConjugateGradient, 1e-10);
+  PressureProjection mg(iterative.grid, iterative.faces, std::move(mg_solver));
+  Eigen::VectorXd p_direct = Eigen::VectorXd::Zero(grid.cell_count());
+  Eigen::VectorXd p_iterative = p_direct;
+  cholmod.project(direct.mixture, 1e-3, direct.velocity, p_direct);
+  mg.project(iterative.mixture, 1e-3, iterative.velocity, p_iterative);
+  // A relative residual of 1e-10 and a condition number of ~1e6 bound the error at about
+  // 1e-4 of the pressure scale; measured 8e-12, so 1e-6 is required.
+  const double scale = p_direct.lpNorm<Eigen::Infinity>();
+  EXPECT_LT((p_direct - p_iterative).lpNorm<Eigen::Infinity>(), 1e-6 * scale);
+  // Measured: 20 iterations from a zero guess; the incomplete-Cholesky CG needs 94 at the
+  // same tolerance. The bound of 30 fails if the V-cycle stops acting as a multigrid
+  // preconditioner.
+  EXPECT_LE(mg.solver().statistic(), 30);
+  // Warm start: the same system from its solution needs no iteration.
+  const Eigen::VectorXd velocity_before = iterative.velocity[0];
+  ProjectionSetup again(grid, boundaries);
+  mg.project(again.mixture, 1e-3, again.velocity, p_iterative);
+  EXPECT_EQ(mg.solver().statistic(), 0);
+  EXPECT_LT(max_divergence(again), 1e-7);
+}
+
+// The hierarchy coarsens: several levels, each at most 0.8 of the one above, and an
+// operator complexity (all levels' non-zeros over the fine matrix's) below 2, so that a
+// V-cycle costs a few fine-grid sweeps.
+TEST(AggregationMultigrid, BuildsACoarseningHierarchy) {
+  auto grid = RectilinearGrid::uniform({0, 0, 0}, {1, 1, 1}, {32, 32, 32});
+  DomainBoundaries boundaries;
+  boundaries[Side::kZMax] = BoundaryKind::kAtmosphere;
+  ProjectionSetup s(grid, boundaries);
+  PressureProjection projection(s.grid, s.faces,
+                                make_pressure_solver(PressureSolverKind::kCholmod));
+  projection.assemble(s.mixture, 1e-3, s.velocity);
+  AggregationMultigrid mg;
+  mg.setup(projection.matrix());
+  const auto sizes = mg.level_sizes();
+  ASSERT_GE(sizes.size(), 3u);
+  EXPECT_EQ(sizes.front(), 32 * 32 * 32);
+  for (std::size_t l = 1; l < sizes.size(); ++l) EXPECT_LE(sizes[l], 0.8 * sizes[l - 1]);
+  EXPECT_LT(mg.operator_complexity(), 2.0);
+  // The V-cycle is symmetric (CG needs it): u^T M^-1 v = v^T M^-1 u to round-off.
+  const Eigen::Index n = projection.matrix().rows();
+  const Eigen::VectorXd u = Eigen::VectorXd::LinSpaced(n, -1.0, 1.0).array().sin();
+  const Eigen::VectorXd v = Eigen::VectorXd::LinSpaced(n, 0.0, 7.0).array().cos();
+  Eigen::VectorXd mu, mv;
+  mg.apply(u, mu);
+  mg.apply(v, mv);
+  EXPECT_NEAR(u.dot(mv), v.dot(mu), 1e-10 * std::abs(u.dot(mv)));
+  EXPECT_GT(u.dot(mu), 0.0);
+}
 
 TEST(CholmodSolver, KeepsTheSymbolicAnalysisWhileThePatternHolds) {
   ProjectionSetup s(RectilinearGrid::uniform({0, 0, 0}, {1, 1, 1}, {10, 1, 10}),
@@ -115,7 +189,8 @@ TEST(CholmodSolver, SolvesASmallSystemExactly) {
   const Eigen::Vector3d x_exact(1.0, -2.0, 0.5);
   const Eigen::VectorXd b = a * x_exact;
   Eigen::VectorXd x = Eigen::VectorXd::Zero(3);
-  for (auto kind : {PressureSolverKind::kCholmod, PressureSolverKind::kConjugateGradient}) {
+  for (auto kind : {PressureSolverKind::kCholmod, PressureSolverKind::kConjugateGradient,
+                    PressureSolverKind::kMultigridConjugateGradient}) {
     make_pressure_solver(kind, 1e-14)->solve(a, b, x);
     EXPECT_LT((x - x_exact).norm(), 1e-12);
   }

@@ -1,6 +1,7 @@
 // Dam-break surge fronts (fast versions): the collapse of a 1 x 2 column against the data
 // of Martin and Moyce (1952), and the Zhou et al. (1999) dam break of thesis Sec. 7.1.1
-// against the shallow-water (Ritter) bound, with its water volume and probes.
+// against the shallow-water (Ritter) bound, with its water volume and probes, and the
+// grid convergence of its front on coarse grids (tools/convergence-zhou is the full study).
 #include "ns/monitors.hpp"
 #include "ns/solver.hpp"
 #include "tests/ns/ns_test_cases.hpp"
@@ -9,6 +10,7 @@
 
 #include <array>
 #include <cmath>
+#include <string>
 #include <utility>
 
 namespace seaflood::ns {
@@ -92,6 +94,51 @@ TEST(DamBreakValidation, ZhouFrontStaysBelowTheShallowWaterBoundAndHitsTheWall) 
   EXPECT_NEAR(water_inventory(grid, solver.fields().alpha).volume, volume0, 1e-10 * volume0);
   EXPECT_GE(solver.fields().alpha.minCoeff(), -1e-9);
   EXPECT_LE(solver.fields().alpha.maxCoeff(), 1.0 + 1e-9);
+}
+
+TEST(DamBreakValidation, ZhouFrontConvergesMonotonicallyWithTheGrid) {
+  // The grid study of tools/convergence-zhou, cut down: the surge front of the Zhou case
+  // at t = 0.2 s (before it reaches H2 or the wall) on three grids, cells of 0.08, 0.04
+  // and 0.02 m (40 x 23, 81 x 45, 161 x 90), Co 0.25, with the step cap scaled with the
+  // cell (max_step = 0.1 s/m * dz) so that the whole step family is refined together.
+  // Verification after Stern et al. (2001), as in thesis Sec. 7.1.1: eps21 = S2 - S1,
+  // eps32 = S3 - S2 (S1 the finest), R = eps21 / eps32, observed order
+  // p = ln(1 / R) / ln r with r = sqrt of the cell-count ratio.
+  constexpr double kTime = 0.2;
+  constexpr std::array<double, 3> kCell{0.02, 0.04, 0.08};  // fine, medium, coarse
+  std::array<double, 3> front{}, cells{};
+  for (std::size_t n = 0; n < kCell.size(); ++n) {
+    NsCase zhou = testing::zhou_dambreak_case(kCell[n]);
+    zhou.time_step.max_step = 0.1 * (1.8 / zhou.grid.cells(2));
+    cells[n] = static_cast<double>(zhou.grid.cells(0)) * zhou.grid.cells(2);
+    Solver solver(zhou);
+    solver.advance_to(kTime);
+    front[n] = surge_front(solver.grid(), solver.fields().alpha);
+  }
+  const double eps21 = front[1] - front[0], eps32 = front[2] - front[1];
+  const double R = eps21 / eps32;
+  const double r21 = std::sqrt(cells[0] / cells[1]);
+  const double p = std::log(1.0 / R) / std::log(r21);
+  RecordProperty(
+      "fronts_fine_medium_coarse",
+      std::to_string(front[0]) + " " + std::to_string(front[1]) + " " + std::to_string(front[2]));
+  RecordProperty("R", std::to_string(R));
+  RecordProperty("p", std::to_string(p));
+  // Measured: fronts 1.6041, 1.5937, 1.5497 m (fine to coarse), R = 0.24, p = 2.1, in 2 s.
+  // The claim is monotonic convergence, 0 < R < 1, with an order of at least 1/2
+  // (R < 0.71 at r = 2): well below what is measured, so that a change of scheme may move
+  // p without failing, but a front that stops converging (p near 0) or oscillates fails.
+  // Fair only on these coarse grids, where the error is the under-resolved column (8 cells
+  // high on the coarsest): with 322 x 180 added, the full study (docs/validation/ns.md)
+  // finds the fronts at 0.2 s of 161 x 90 and 322 x 180 0.002 m apart (a fifth of the fine
+  // cell) and the sign of eps21 alternating, i.e. the front is converged to below a cell
+  // there and no longer shows an order.
+  EXPECT_GT(R, 0.0) << "fronts " << front[0] << ", " << front[1] << ", " << front[2];
+  EXPECT_LT(R, 1.0) << "fronts " << front[0] << ", " << front[1] << ", " << front[2];
+  EXPECT_GT(p, 0.5) << "R = " << R;
+  // The finer the grid, the farther the front (numerical diffusion and the no-slip floor
+  // slow the under-resolved tip).
+  EXPECT_GT(front[0], front[1]);
 }
 
 }  // namespace
