@@ -123,6 +123,18 @@ double QuasiStaticFloodwater::sea_head(double t, const Eigen::Vector3d& earth) c
 QuasiStaticFloodwater::Hydraulics QuasiStaticFloodwater::hydraulics(
     double t, const seakeeping::Vector5d& x, Eigen::Ref<const Eigen::VectorXd> volumes) const {
   const ShipFrame frame(x, options_.design_draft);
+  std::vector<CompartmentWater> waters;
+  for (std::size_t c = 0; c < compartments_.compartments.size(); ++c) {
+    waters.push_back(compartment_water(compartments_.compartments[c], frame,
+                                       volumes(static_cast<Eigen::Index>(c))));
+  }
+  return hydraulics(t, x, volumes, waters);
+}
+
+QuasiStaticFloodwater::Hydraulics QuasiStaticFloodwater::hydraulics(
+    double t, const seakeeping::Vector5d& x, Eigen::Ref<const Eigen::VectorXd> volumes,
+    const std::vector<CompartmentWater>& waters) const {
+  const ShipFrame frame(x, options_.design_draft);
   const auto& comps = compartments_.compartments;
   const auto& opens = compartments_.openings;
   Hydraulics h;
@@ -136,7 +148,7 @@ QuasiStaticFloodwater::Hydraulics QuasiStaticFloodwater::hydraulics(
       full[c] = true;
       h.head[c] = top[c];
     } else {
-      h.head[c] = compartment_water(comps[c], frame, v).head;
+      h.head[c] = waters[c].head;
     }
   }
   // Opening centres (earth) and the sea heads there.
@@ -210,7 +222,12 @@ FloodwaterLoads QuasiStaticFloodwater::loads(double t, const seakeeping::Vector5
   const auto& opens = compartments_.openings;
   const auto nc = static_cast<Eigen::Index>(comps.size());
   const auto volumes = s.head(nc);
-  const Hydraulics h = hydraulics(t, x, volumes);
+  const ShipFrame frame(x, options_.design_draft);
+  std::vector<CompartmentWater> waters;
+  for (Eigen::Index c = 0; c < nc; ++c) {
+    waters.push_back(compartment_water(comps[static_cast<std::size_t>(c)], frame, volumes(c)));
+  }
+  const Hydraulics h = hydraulics(t, x, volumes, waters);
   sdot.setZero();
   for (std::size_t o = 0; o < opens.size(); ++o) {
     const auto io = static_cast<Eigen::Index>(o);
@@ -225,10 +242,9 @@ FloodwaterLoads QuasiStaticFloodwater::loads(double t, const seakeeping::Vector5
     if (volumes(c) <= 0.0 && sdot(c) < 0.0) sdot(c) = 0.0;
     if (volumes(c) >= cap && sdot(c) > 0.0) sdot(c) = 0.0;
   }
-  const ShipFrame frame(x, options_.design_draft);
   FloodwaterLoads out;
   for (Eigen::Index c = 0; c < nc; ++c) {
-    const auto w = compartment_water(comps[static_cast<std::size_t>(c)], frame, volumes(c));
+    const auto& w = waters[static_cast<std::size_t>(c)];
     if (w.volume <= 0.0) continue;
     const double m = options_.rho * w.volume;
     const Eigen::Vector3d r = frame.arm(w.centroid);
@@ -262,14 +278,16 @@ std::vector<double> QuasiStaticFloodwater::outputs(double t, const seakeeping::V
   const auto nc = static_cast<Eigen::Index>(comps.size());
   const ShipFrame frame(x, options_.design_draft);
   std::vector<double> out;
+  std::vector<CompartmentWater> waters;
   for (Eigen::Index c = 0; c < nc; ++c) {
-    const auto w = compartment_water(comps[static_cast<std::size_t>(c)], frame, s(c));
+    waters.push_back(compartment_water(comps[static_cast<std::size_t>(c)], frame, s(c)));
+    const auto& w = waters.back();
     const double nan = std::numeric_limits<double>::quiet_NaN();
     out.insert(out.end(),
                {w.volume, options_.rho * w.volume, w.level_m, w.volume > 0 ? w.centroid.x() : nan,
                 w.volume > 0 ? w.centroid.y() : nan, w.volume > 0 ? w.centroid.z() : nan});
   }
-  const Hydraulics h = hydraulics(t, x, s.head(nc));
+  const Hydraulics h = hydraulics(t, x, s.head(nc), waters);
   for (std::size_t o = 0; o < compartments_.openings.size(); ++o) {
     out.push_back(h.flow[o]);
     out.push_back(s(nc + static_cast<Eigen::Index>(o)));

@@ -44,6 +44,8 @@ struct QuasiStaticOptions {
                                   // difference (opening_flow.hpp)
 };
 
+struct CompartmentWater;  // below
+
 class QuasiStaticFloodwater final : public FloodwaterModel {
  public:
   // initial_volumes: water per compartment (m^3, at most its floodable volume).
@@ -70,6 +72,11 @@ class QuasiStaticFloodwater final : public FloodwaterModel {
   };
   Hydraulics hydraulics(double t, const seakeeping::Vector5d& x,
                         Eigen::Ref<const Eigen::VectorXd> volumes) const;
+  // The same with each compartment's water at these volumes already computed (the level
+  // solve is most of the model's cost; loads() needs the water for the weight as well).
+  Hydraulics hydraulics(double t, const seakeeping::Vector5d& x,
+                        Eigen::Ref<const Eigen::VectorXd> volumes,
+                        const std::vector<CompartmentWater>& waters) const;
 
  private:
   double sea_head(double t, const Eigen::Vector3d& earth) const;
