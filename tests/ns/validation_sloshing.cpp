@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <vector>
 
@@ -31,7 +32,16 @@ TEST(SloshingValidation, NonResonantResponseFollowsLinearTheory) {
   // linear solution (docs/validation/ns.md has the 10 s runs).
   test::SloshingTank tank;
   tank.omega = 0.583 * test::natural_frequency(1, tank);
-  NsCase c = liu_lin_tank(114, 60);
+  // tools/validate-ns may refine the grid and the step cap for the 10 s record:
+  // SEAFLOOD_SLOSHING_CELLS="228x120", SEAFLOOD_SLOSHING_MAX_STEP=1e-3 (s).
+  int nx = 114, nz = 60;
+  if (const char* cells = std::getenv("SEAFLOOD_SLOSHING_CELLS")) {
+    ASSERT_EQ(std::sscanf(cells, "%dx%d", &nx, &nz), 2) << "SEAFLOOD_SLOSHING_CELLS=" << cells;
+  }
+  NsCase c = liu_lin_tank(nx, nz);
+  if (const char* step = std::getenv("SEAFLOOD_SLOSHING_MAX_STEP")) {
+    c.time_step.max_step = std::atof(step);
+  }
   c.initial_water = [](const Eigen::Vector3d& p) { return p.z() < 0.15 ? 1.0 : 0.0; };
   c.frame_motion = horizontal_oscillation(-tank.amplitude, tank.omega, {0, 0, -tank.gravity});
   Solver solver(c);
@@ -50,10 +60,61 @@ TEST(SloshingValidation, NonResonantResponseFollowsLinearTheory) {
     }
   }
   for (int p = 0; p < 3; ++p) {
+    std::printf(
+        "sloshing %dx%d, max_step %g s, %.2f s: probe %.4f m: max error %.3e m of "
+        "amplitude %.3e m (%.1f%%)\n",
+        nx, nz, c.time_step.max_step, 0.05 * samples, probes[p], worst[p], amplitude[p],
+        100.0 * worst[p] / amplitude[p]);
     EXPECT_GT(amplitude[p], 5e-4) << "probe " << probes[p];  // a response worth comparing
     EXPECT_LT(worst[p], 0.10 * amplitude[p])
         << "probe " << probes[p] << ": max error " << worst[p] << " m, amplitude " << amplitude[p];
   }
+}
+
+// The resonant case w = w1 (thesis Sec. 7.2, scenarios/sloshing-liulin-1000.toml): linear
+// theory has no bounded answer there (the forced response grows without limit) and the
+// thesis shows the wave "crest becomes sharper and the trough becomes flatter". Checked at
+// H1 (0.02 m from the left wall) over 6 s: the response grows (the swing over the last
+// second at least twice that of the second second), and it is not linear: its crests rise
+// further above the still level than its troughs fall below it (ratio above 1.2 over the
+// last two periods; a linear response gives 1, and the measured ratio is printed). On
+// 1 cm cells for the suite's time (5 mm, the shipped case's grid: swing 0.043 -> 0.166 m,
+// crest/trough 2.57).
+TEST(SloshingValidation, ResonantResponseGrowsWithSharpCrestsAndFlatTroughs) {
+  test::SloshingTank tank;
+  tank.omega = test::natural_frequency(1, tank);
+  NsCase c = liu_lin_tank(57, 30);
+  c.initial_water = [](const Eigen::Vector3d& p) { return p.z() < 0.15 ? 1.0 : 0.0; };
+  c.frame_motion = horizontal_oscillation(-tank.amplitude, tank.omega, {0, 0, -tank.gravity});
+  Solver solver(c);
+  const double period = 2.0 * 3.14159265358979323846 / tank.omega;
+  double early_max = -1.0, early_min = 1.0, late_max = -1.0, late_min = 1.0;
+  double crest = 0.0, trough = 0.0;
+  const double t_end = 6.0;
+  for (int n = 1; n <= static_cast<int>(t_end / 0.01 + 0.5); ++n) {
+    const double t = 0.01 * n;
+    solver.advance_to(t);
+    const double eta = water_height(solver.grid(), solver.fields().alpha, 0.02, 0.5) - 0.15;
+    if (t > 1.0 && t <= 2.0) {
+      early_max = std::max(early_max, eta);
+      early_min = std::min(early_min, eta);
+    }
+    if (t > t_end - 1.0) {
+      late_max = std::max(late_max, eta);
+      late_min = std::min(late_min, eta);
+    }
+    if (t > t_end - 2.0 * period) {
+      crest = std::max(crest, eta);
+      trough = std::min(trough, eta);
+    }
+  }
+  const double early = early_max - early_min, late = late_max - late_min;
+  std::printf(
+      "resonant sloshing at H1: swing %.4f m in 1-2 s, %.4f m in the last second; "
+      "crest %.4f m, trough %.4f m (ratio %.2f)\n",
+      early, late, crest, trough, crest / -trough);
+  EXPECT_GT(late, 2.0 * early);
+  EXPECT_GT(crest, 1.2 * -trough);
 }
 
 TEST(SloshingValidation, FreeDecayGivesTheFirstNaturalFrequency) {
