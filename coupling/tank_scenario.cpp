@@ -63,6 +63,8 @@ const char* monitor_kind_name(MonitorSpec::Kind k) {
       return "water";
     case MonitorSpec::Kind::kFlow:
       return "flow";
+    case MonitorSpec::Kind::kSectionFlow:
+      return "section_flow";
   }
   return "?";
 }
@@ -265,6 +267,34 @@ TankScenario read_tank_scenario(const std::filesystem::path& file,
         spec.kind = MonitorSpec::Kind::kFront;
       } else if (kind == "water") {
         spec.kind = MonitorSpec::Kind::kWater;
+        // An optional box of cell centres (a compartment): any of x, y, z as [from, to].
+        const char* axes[3] = {"x", "y", "z"};
+        for (int axis = 0; axis < 3; ++axis) {
+          if (!m.has(axes[axis])) continue;
+          const auto [a, b] = extent(m, axes[axis]);
+          spec.lower[axis] = a;
+          spec.upper[axis] = b;
+        }
+      } else if (kind == "section_flow") {
+        spec.kind = MonitorSpec::Kind::kSectionFlow;
+        const auto normal = m.string("normal");
+        spec.axis = normal == "x" ? 0 : normal == "y" ? 1 : normal == "z" ? 2 : -1;
+        if (spec.axis < 0 || (spec.axis == 1 && !three_d))
+          m.fail("normal",
+                 three_d ? "expected \"x\", \"y\" or \"z\"" : "expected \"x\" or \"z\" (2-D)");
+        spec.at = m.number("at");
+        if (!(spec.at > s.lower[spec.axis] && spec.at < s.upper[spec.axis])) {
+          m.fail("at", "the plane must lie inside the domain (" +
+                           std::to_string(s.lower[spec.axis]) + " to " +
+                           std::to_string(s.upper[spec.axis]) + " m); a side is kind \"flow\"");
+        }
+        const char* axes[3] = {"x", "y", "z"};
+        for (int axis = 0; axis < 3; ++axis) {
+          if (axis == spec.axis || !m.has(axes[axis])) continue;
+          const auto [a, b] = extent(m, axes[axis]);
+          spec.lower[axis] = a;
+          spec.upper[axis] = b;
+        }
       } else if (kind == "force" || kind == "wall_load" || kind == "flow") {
         spec.kind = kind == "force"       ? MonitorSpec::Kind::kForce
                     : kind == "wall_load" ? MonitorSpec::Kind::kWallLoad
@@ -302,7 +332,7 @@ TankScenario read_tank_scenario(const std::filesystem::path& file,
       } else {
         m.fail("kind", "unknown monitor '" + kind +
                            "' (height | pressure | volume | water | front | force | wall_load |"
-                           " flow)");
+                           " flow | section_flow)");
       }
       m.reject_unknown_keys();
       s.monitors.push_back(spec);
@@ -370,6 +400,7 @@ std::vector<std::string> monitor_columns(const TankScenario& scenario) {
         }
         break;
       case MonitorSpec::Kind::kFlow:
+      case MonitorSpec::Kind::kSectionFlow:
         add(m.name, {"q", "qw"});
         break;
       default:
@@ -418,7 +449,7 @@ std::vector<double> evaluate_monitors(const TankScenario& scenario, const ns::So
         break;
       }
       case MonitorSpec::Kind::kWater: {
-        const auto water = ns::water_inventory(grid, f.alpha);
+        const auto water = ns::water_inventory(grid, f.alpha, m.lower, m.upper);
         out.push_back(water.volume);
         out.push_back(water.centroid.x());
         if (!two_d) out.push_back(water.centroid.y());
@@ -429,6 +460,12 @@ std::vector<double> evaluate_monitors(const TankScenario& scenario, const ns::So
         const auto flow =
             ns::open_side_flow(grid, solver.face_topology(), f.velocity, f.alpha,
                                solver.open_boundary_values(), m.side, m.lower, m.upper);
+        out.insert(out.end(), {flow.volume, flow.water});
+        break;
+      }
+      case MonitorSpec::Kind::kSectionFlow: {
+        const auto flow = ns::section_flow(grid, solver.face_topology(), f.velocity, f.alpha,
+                                           m.axis, m.at, m.lower, m.upper);
         out.insert(out.end(), {flow.volume, flow.water});
         break;
       }
@@ -520,8 +557,17 @@ std::string resolved_toml(const TankScenario& s) {
         break;
       case MonitorSpec::Kind::kForce:
       case MonitorSpec::Kind::kWallLoad:
-      case MonitorSpec::Kind::kFlow: {
-        if (m.has_side) o << "side = \"" << kSideKeys[static_cast<int>(m.side)] << "\"\n";
+      case MonitorSpec::Kind::kFlow:
+      case MonitorSpec::Kind::kWater:
+      case MonitorSpec::Kind::kSectionFlow: {
+        if (m.kind == MonitorSpec::Kind::kSectionFlow) {
+          const char* normals[3] = {"x", "y", "z"};
+          o << "normal = \"" << normals[m.axis] << "\"\n"
+            << "at = " << m.at << "  # m, the plane (the grid node plane nearest it)\n";
+        }
+        const bool sided =
+            m.kind != MonitorSpec::Kind::kWater && m.kind != MonitorSpec::Kind::kSectionFlow;
+        if (sided && m.has_side) o << "side = \"" << kSideKeys[static_cast<int>(m.side)] << "\"\n";
         const char* axes[3] = {"x", "y", "z"};
         for (int axis = 0; axis < 3; ++axis) {
           if (two_d && axis == 1) continue;

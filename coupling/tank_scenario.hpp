@@ -15,16 +15,20 @@ namespace seaflood::coupling {
 // A monitor written to monitors.csv, one column per value, named after the monitor.
 struct MonitorSpec {
   enum class Kind {
-    kHeight,    // water height on the vertical line at (x, y): integral of alpha dz, m
-    kPressure,  // pressure at the point (x, y, z), Pa
-    kVolume,    // water volume, m^3 (per metre of y in 2-D)
-    kFront,     // foremost wetted point on the floor (alpha > 0.5), m
-    kForce,     // pressure force on a wall side within a box, N (columns .fx .fy .fz)
-    kWallLoad,  // force and moment about `about` on the wall faces in a box (on `side` if
-                // given): N and N m, columns .fx .fz .my in 2-D, .fx .fy .fz .mx .my .mz in 3-D
-    kWater,     // water volume and centroid: .volume (m^3), .xc (.yc in 3-D) .zc (m)
-    kFlow,      // flow into the domain through an open side (box): .q (volume), .qw (water),
-                // m^3/s
+    kHeight,       // water height on the vertical line at (x, y): integral of alpha dz, m
+    kPressure,     // pressure at the point (x, y, z), Pa
+    kVolume,       // water volume, m^3 (per metre of y in 2-D)
+    kFront,        // foremost wetted point on the floor (alpha > 0.5), m
+    kForce,        // pressure force on a wall side within a box, N (columns .fx .fy .fz)
+    kWallLoad,     // force and moment about `about` on the wall faces in a box (on `side` if
+                   // given): N and N m, columns .fx .fz .my in 2-D, .fx .fy .fz .mx .my .mz in 3-D
+    kWater,        // water volume and centroid (of the cells whose centres lie in the box, if
+                   // one is given): .volume (m^3), .xc (.yc in 3-D) .zc (m)
+    kFlow,         // flow into the domain through an open side (box): .q (volume), .qw (water),
+                   // m^3/s
+    kSectionFlow,  // flow along +`normal` through the interior faces of the grid plane
+                   // nearest `at` (box on the other axes), e.g. an opening in a plate: .q
+                   // (volume), .qw (water, donor-cell alpha), m^3/s
   };
   std::string name;
   Kind kind = Kind::kHeight;
@@ -34,6 +38,8 @@ struct MonitorSpec {
   Eigen::Vector3d lower = Eigen::Vector3d::Constant(-1e300),
                   upper = Eigen::Vector3d::Constant(1e300);
   Eigen::Vector3d about = Eigen::Vector3d::Zero();  // kWallLoad, m
+  int axis = 2;                                     // kSectionFlow: the plane's normal
+  double at = 0.0;                                  // kSectionFlow: the plane's position, m
 };
 
 // A box of initial water (the initial water is the union of the boxes), m.

@@ -187,6 +187,53 @@ WaterInventory water_inventory(const RectilinearGrid& grid, const Eigen::VectorX
   return inventory;
 }
 
+WaterInventory water_inventory(const RectilinearGrid& grid, const Eigen::VectorXd& alpha,
+                               const Eigen::Vector3d& lower, const Eigen::Vector3d& upper) {
+  WaterInventory inventory;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (int c = 0; c < grid.cell_count(); ++c) {
+    if (grid.is_solid(c)) continue;
+    const auto [i, j, k] = grid.cell_ijk(c);
+    const Eigen::Vector3d centre = grid.cell_centre(i, j, k);
+    if (!in_box(centre, lower, upper)) continue;
+    const double water = alpha[c] * grid.cell_volume(i, j, k);
+    inventory.volume += water;
+    moment += water * centre;
+  }
+  if (inventory.volume > 0.0) inventory.centroid = moment / inventory.volume;
+  return inventory;
+}
+
+int nearest_node(const RectilinearGrid& grid, int axis, double at) {
+  const auto& nodes = grid.nodes(axis);
+  Eigen::Index best = 0;
+  (nodes.array() - at).abs().minCoeff(&best);
+  return static_cast<int>(best);
+}
+
+OpenSideFlow section_flow(const RectilinearGrid& grid, const FaceTopology& faces,
+                          const std::array<Eigen::VectorXd, 3>& velocity,
+                          const Eigen::VectorXd& alpha, int axis, double at,
+                          const Eigen::Vector3d& lower, const Eigen::Vector3d& upper) {
+  const int b1 = (axis + 1) % 3, b2 = (axis + 2) % 3;
+  OpenSideFlow flow;
+  std::array<int, 3> ijk{};
+  ijk[axis] = nearest_node(grid, axis, at);
+  for (ijk[b2] = 0; ijk[b2] < grid.cells(b2); ++ijk[b2])
+    for (ijk[b1] = 0; ijk[b1] < grid.cells(b1); ++ijk[b1]) {
+      const int f = grid.face_index(axis, ijk[0], ijk[1], ijk[2]);
+      if (faces.kind(axis, f) != FaceKind::kInterior) continue;
+      if (!in_box(face_centre(grid, axis, ijk), lower, upper)) continue;
+      const double area = grid.widths(b1)[ijk[b1]] * grid.widths(b2)[ijk[b2]];
+      const double q = velocity[axis][f] * area;
+      const int donor = q >= 0.0 ? faces.lower_cell(axis, ijk[0], ijk[1], ijk[2])
+                                 : faces.upper_cell(axis, ijk[0], ijk[1], ijk[2]);
+      flow.volume += q;
+      flow.water += q * alpha[donor];
+    }
+  return flow;
+}
+
 double surge_front(const RectilinearGrid& grid, const Eigen::VectorXd& alpha) {
   int last = -1;
   for (int i = 0; i < grid.cells(0); ++i)

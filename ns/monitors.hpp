@@ -69,6 +69,23 @@ struct WaterInventory {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
 };
 WaterInventory water_inventory(const RectilinearGrid& grid, const Eigen::VectorXd& alpha);
+// The same over the fluid cells whose centres lie in the box [lower, upper] (a compartment).
+WaterInventory water_inventory(const RectilinearGrid& grid, const Eigen::VectorXd& alpha,
+                               const Eigen::Vector3d& lower, const Eigen::Vector3d& upper);
+
+// Flow through a grid plane inside the domain (an opening in a deck or bulkhead): the faces
+// normal to `axis` on the node plane nearest `at`, whose centres lie in the box [lower,
+// upper] and that join two fluid cells (kInterior); sign: positive along +axis. The volume
+// flow is sum u_f A_f; the water flow weights each face's flux with its donor (upwind)
+// cell's alpha, an estimate: CICSAM's face alpha is bounded by, but not equal to, the
+// donor's (Ubbink 1997), so the water flow is exact only where the face is all water or all
+// air, as in a submerged opening.
+OpenSideFlow section_flow(const RectilinearGrid& grid, const FaceTopology& faces,
+                          const std::array<Eigen::VectorXd, 3>& velocity,
+                          const Eigen::VectorXd& alpha, int axis, double at,
+                          const Eigen::Vector3d& lower, const Eigen::Vector3d& upper);
+// The node index of that plane (the node nearest `at` on `axis`).
+int nearest_node(const RectilinearGrid& grid, int axis, double at);
 
 // The foremost wetted point on the floor (cell row k = 0, j = 0) in +x: the right face of
 // the last cell with alpha > 0.5 plus the alpha-weighted width of the cell after it.

@@ -203,3 +203,77 @@ TEST(TankScenario, OpenSideBadInputNamesFileLineKey) {
   expect_error(with("about = [0.0, 0.0]", "about = [0.0, 0.0, 0.0]"), 24, "monitor.about");
   expect_error(with("kind = \"water\"", "kind = \"waters\""), 27, "monitor.kind");
 }
+
+// The compartment monitors of issue 5: water in a box and the flow through an opening in a
+// plate (section_flow), read, written back and evaluated on a known state.
+TEST(TankScenario, CompartmentWaterAndSectionFlowMonitors) {
+  const std::string text =
+      "kind = \"tank\"\n"
+      "[domain]\n"
+      "x = [0.0, 1.0]\n"
+      "z = [0.0, 1.0]\n"
+      "cells = [10, 10]\n"
+      "[[water]]\n"
+      "x = [0.0, 1.0]\n"
+      "z = [0.0, 0.35]\n"
+      "[[solid]]\n"  // a plate at z = 0.5-0.6 with an opening at x = 0.3-0.5
+      "x = [0.0, 0.3]\n"
+      "z = [0.5, 0.6]\n"
+      "[[solid]]\n"
+      "x = [0.5, 1.0]\n"
+      "z = [0.5, 0.6]\n"
+      "[time]\n"
+      "end = 0.1\n"
+      "[[monitor]]\n"
+      "name = \"low\"\n"
+      "kind = \"water\"\n"
+      "x = [0.0, 0.5]\n"
+      "z = [0.0, 0.2]\n"
+      "[[monitor]]\n"
+      "name = \"hole\"\n"
+      "kind = \"section_flow\"\n"
+      "normal = \"z\"\n"
+      "at = 0.61\n"  // snaps to the node plane z = 0.6, the plate's upper face
+      "x = [0.2, 0.9]\n";
+  const auto s = read_tank_scenario(write_case("compartment.toml", text));
+  const std::vector<std::string> columns{"low.volume", "low.xc", "low.zc", "hole.q", "hole.qw"};
+  EXPECT_EQ(monitor_columns(s), columns);
+  const auto r = read_tank_scenario(write_case("compartment-resolved.toml", resolved_toml(s)));
+  auto body = [](const std::string& t) { return t.substr(t.find("kind = ")); };
+  EXPECT_EQ(body(resolved_toml(r)), body(resolved_toml(s)));
+
+  seaflood::ns::Solver solver(s.ns_case());
+  // Water in the box: cell centres x < 0.5, z < 0.2 (rows 0.05, 0.15): 0.5 x 0.2, centroid
+  // (0.25, 0.1).
+  auto v = evaluate_monitors(s, solver);
+  ASSERT_EQ(v.size(), columns.size());
+  EXPECT_NEAR(v[0], 0.1, 1e-12);
+  EXPECT_NEAR(v[1], 0.25, 1e-12);
+  EXPECT_NEAR(v[2], 0.1, 1e-12);
+  EXPECT_NEAR(v[3], 0.0, 1e-12);  // at rest
+  // A uniform upward face velocity of 2 m/s: through z = 0.6 only the opening's two
+  // interior faces (x = 0.3-0.5; the plate's faces are walls) within the box: 2 x 0.2 m^2/s;
+  // its donor cells (row 0.55) are dry, so the water flow is 0; made wet, all of it.
+  auto& fields = solver.fields();
+  fields.velocity[2].setConstant(2.0);
+  v = evaluate_monitors(s, solver);
+  EXPECT_NEAR(v[3], 0.4, 1e-12);
+  EXPECT_NEAR(v[4], 0.0, 1e-12);
+  fields.alpha.setOnes();
+  v = evaluate_monitors(s, solver);
+  EXPECT_NEAR(v[4], 0.4, 1e-12);
+  fields.velocity[2].setConstant(-1.0);  // downwards: donor the upper cells, negative sign
+  v = evaluate_monitors(s, solver);
+  EXPECT_NEAR(v[3], -0.2, 1e-12);
+  EXPECT_NEAR(v[4], -0.2, 1e-12);
+
+  // Bad input: no normal, a 2-D y normal, a plane outside the domain.
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string t = text;
+    t.replace(t.find(from), from.size(), to);
+    return t;
+  };
+  expect_error(with("normal = \"z\"\n", ""), 22, "monitor.normal");  // the table's line
+  expect_error(with("normal = \"z\"", "normal = \"y\""), 25, "monitor.normal");
+  expect_error(with("at = 0.61", "at = 1.0"), 26, "monitor.at");
+}
