@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/input_error.hpp"
+#include "core/number_list.hpp"
 #include "core/toml_override.hpp"
 #include "core/toml_reader.hpp"
 #include "ns/monitors.hpp"
@@ -90,13 +91,58 @@ TankScenario read_tank_scenario(const std::filesystem::path& file,
   if (root.string("kind") != "tank") root.fail("kind", "this reader takes kind = \"tank\"");
   s.title = root.string_or("title", file.stem().string());
 
-  // Domain: x and z extents, y only in 3-D; cells [nx, nz] or [nx, ny, nz].
+  // Domain: x and z extents, y only in 3-D; cells [nx, nz] or [nx, ny, nz]. An axis may
+  // instead be given by its node coordinates, "<axis>_nodes" (a list or a number-list
+  // string such as "0:0.3:0.01,0.32:1.0:0.02", strictly increasing), for grading away from
+  // an opening; its extent may then be left out, and its cell count must match.
   const auto d = root.table("domain");
-  const auto [x0, x1] = extent(d, "x");
-  const auto [z0, z1] = extent(d, "z");
-  const bool three_d = d.has("y");
+  const bool three_d = d.has("y") || d.has("y_nodes");
+  auto axis_nodes = [&](const std::string& axis) -> std::vector<double> {
+    const std::string key = axis + "_nodes";
+    if (!d.has(key)) return {};
+    std::vector<double> v;
+    try {
+      v = core::parse_number_list(d.string(key));
+    } catch (const core::InputError&) {
+      v = d.numbers(key);
+    } catch (const std::invalid_argument& e) {
+      d.fail(key, e.what());
+    }
+    // A range that ends where the next begins repeats that node: keep one.
+    std::vector<double> u;
+    for (double x : v) {
+      if (!u.empty() && std::abs(x - u.back()) <= 1e-12 * (1.0 + std::abs(x))) continue;
+      u.push_back(x);
+    }
+    if (u.size() < 2) d.fail(key, "at least two node coordinates (m)");
+    for (std::size_t i = 1; i < u.size(); ++i) {
+      if (!(u[i] > u[i - 1]) || !std::isfinite(u[i])) {
+        std::ostringstream m;
+        m << "node coordinates must be finite and strictly increasing (m): " << u[i] << " follows "
+          << u[i - 1];
+        d.fail(key, m.str());
+      }
+    }
+    if (d.has(axis)) {
+      const auto [a, b] = extent(d, axis);
+      const double tol = 1e-9 * (b - a);
+      if (std::abs(a - u.front()) > tol || std::abs(b - u.back()) > tol) {
+        d.fail(key, "the nodes run from " + std::to_string(u.front()) + " to " +
+                        std::to_string(u.back()) + " m, not over " + axis + " = [" +
+                        std::to_string(a) + ", " + std::to_string(b) + "]");
+      }
+    }
+    return u;
+  };
+  s.nodes = {axis_nodes("x"), three_d ? axis_nodes("y") : std::vector<double>{}, axis_nodes("z")};
+  auto axis_extent = [&](const std::string& axis, int k) -> std::pair<double, double> {
+    if (!s.nodes[k].empty()) return {s.nodes[k].front(), s.nodes[k].back()};
+    return extent(d, axis);
+  };
+  const auto [x0, x1] = axis_extent("x", 0);
+  const auto [z0, z1] = axis_extent("z", 2);
   double y0 = 0.0, y1 = 1.0;  // 2-D: a slab 1 m deep, so volumes and forces are per metre
-  if (three_d) std::tie(y0, y1) = extent(d, "y");
+  if (three_d) std::tie(y0, y1) = axis_extent("y", 1);
   const auto cells = d.numbers("cells");
   if (cells.size() != (three_d ? 3u : 2u)) {
     d.fail("cells", three_d ? "expected [nx, ny, nz]" : "expected [nx, nz] (2-D; give y for 3-D)");
@@ -110,6 +156,14 @@ TankScenario read_tank_scenario(const std::filesystem::path& file,
                     : std::array<int, 3>{static_cast<int>(cells[0]), 1, static_cast<int>(cells[1])};
   s.lower = {x0, y0, z0};
   s.upper = {x1, y1, z1};
+  for (int k = 0; k < 3; ++k) {
+    if (s.nodes[k].empty()) continue;
+    const int n = static_cast<int>(s.nodes[k].size()) - 1;
+    if (s.cells[k] != n) {
+      d.fail("cells", std::string("the ") + "xyz"[k] + " entry is " + std::to_string(s.cells[k]) +
+                          " but " + "xyz"[k] + "_nodes gives " + std::to_string(n) + " cells");
+    }
+  }
   d.reject_unknown_keys();
 
   if (const auto f = root.optional_table("fluids")) {
@@ -342,8 +396,22 @@ TankScenario read_tank_scenario(const std::filesystem::path& file,
   return s;
 }
 
+ns::RectilinearGrid TankScenario::grid() const {
+  if (nodes[0].empty() && nodes[1].empty() && nodes[2].empty()) {
+    return ns::RectilinearGrid::uniform(lower, upper, cells);
+  }
+  std::array<Eigen::VectorXd, 3> n;
+  for (int k = 0; k < 3; ++k) {
+    n[k] = nodes[k].empty()
+               ? Eigen::VectorXd(Eigen::VectorXd::LinSpaced(cells[k] + 1, lower[k], upper[k]))
+               : Eigen::Map<const Eigen::VectorXd>(nodes[k].data(),
+                                                   static_cast<Eigen::Index>(nodes[k].size()));
+  }
+  return ns::RectilinearGrid(n[0], n[1], n[2]);
+}
+
 ns::NsCase TankScenario::ns_case() const {
-  ns::NsCase c(ns::RectilinearGrid::uniform(lower, upper, cells));
+  ns::NsCase c(grid());
   for (const auto& b : solids) {
     for (int k = 0; k < cells[2]; ++k)
       for (int j = 0; j < cells[1]; ++j)
@@ -486,6 +554,12 @@ std::string resolved_toml(const TankScenario& s) {
     << "x = [" << s.lower.x() << ", " << s.upper.x() << "]\n";
   if (!two_d) o << "y = [" << s.lower.y() << ", " << s.upper.y() << "]\n";
   o << "z = [" << s.lower.z() << ", " << s.upper.z() << "]\n";
+  for (int k = 0; k < 3; ++k) {
+    if (s.nodes[k].empty()) continue;
+    o << "xyz"[k] << "_nodes = [" << std::setprecision(17);
+    for (std::size_t i = 0; i < s.nodes[k].size(); ++i) o << (i ? ", " : "") << s.nodes[k][i];
+    o << std::setprecision(12) << "]   # m\n";
+  }
   if (two_d) {
     o << "cells = [" << s.cells[0] << ", " << s.cells[2] << "]\n\n";
   } else {

@@ -63,9 +63,12 @@ struct MotionSpec {
 struct TankScenario {
   std::filesystem::path source;
   std::string title;
-  // Grid: per-axis extents and cell counts (2-D: y has one cell of width 1 m).
+  // Grid: per-axis extents and cell counts (2-D: y has one cell of width 1 m), equally
+  // spaced unless `nodes` gives an axis's node coordinates (m, strictly increasing; then
+  // lower/upper/cells are its first and last node and its interval count).
   Eigen::Vector3d lower = Eigen::Vector3d::Zero(), upper = Eigen::Vector3d::Zero();
   std::array<int, 3> cells{1, 1, 1};
+  std::array<std::vector<double>, 3> nodes;
   ns::FluidProperties fluids;
   ns::DomainBoundaries boundaries;
   std::vector<WaterBox> water;
@@ -84,6 +87,7 @@ struct TankScenario {
 
   // The NS case this scenario describes.
   ns::NsCase ns_case() const;
+  ns::RectilinearGrid grid() const;  // uniform, or from `nodes`
 };
 
 // Reads a scenario file, after applying the `--set key=value` overrides. Unknown keys,

@@ -277,3 +277,35 @@ TEST(TankScenario, CompartmentWaterAndSectionFlowMonitors) {
   expect_error(with("normal = \"z\"", "normal = \"y\""), 25, "monitor.normal");
   expect_error(with("at = 0.61", "at = 1.0"), 26, "monitor.at");
 }
+
+// Graded axes from node coordinates: the grid has exactly those nodes, resolved.toml
+// carries them (to 12 digits), and the reader refuses nodes that do not increase, that
+// disagree with the extent, or whose count disagrees with `cells`, naming the key.
+TEST(TankScenario, NodeListsGiveAGradedGrid) {
+  std::string graded = kMinimal;
+  graded.replace(graded.find("x = [0.0, 1.0]\n"), 15,
+                 "x_nodes = \"0:0.4:0.05,0.5,0.65,0.85,1.0\"\n");
+  graded.replace(graded.find("cells = [10, 5]"), 15, "cells = [12, 5]");
+  const auto s = read_tank_scenario(write_case("graded.toml", graded));
+  const auto grid = s.grid();
+  ASSERT_EQ(grid.cells(0), 12);
+  const double expected[] = {0.0, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.65, 0.85, 1.0};
+  for (int i = 0; i <= 12; ++i) EXPECT_NEAR(grid.nodes(0)(i), expected[i], 1e-12) << i;
+  EXPECT_NEAR(grid.nodes(2)(5), 0.5, 1e-15);  // z stays uniform
+  EXPECT_DOUBLE_EQ(s.lower.x(), 0.0);
+  EXPECT_DOUBLE_EQ(s.upper.x(), 1.0);
+  const auto r = read_tank_scenario(write_case("graded-resolved.toml", resolved_toml(s)));
+  for (int i = 0; i <= 12; ++i) EXPECT_NEAR(r.grid().nodes(0)(i), expected[i], 1e-12) << i;
+  seaflood::ns::Solver solver(s.ns_case());  // the solver takes it
+  EXPECT_EQ(solver.grid().cells(0), 12);
+
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string text = graded;
+    text.replace(text.find(from), from.size(), to);
+    return text;
+  };
+  const std::string nodes = "x_nodes = \"0:0.4:0.05,0.5,0.65,0.85,1.0\"";
+  expect_error(with(nodes, "x_nodes = [0.0, 0.5, 0.4, 1.0]"), 3, "domain.x_nodes");
+  expect_error(with(nodes, nodes + "\nx = [0.0, 2.0]"), 3, "domain.x_nodes");
+  expect_error(with("cells = [12, 5]", "cells = [10, 5]"), 5, "domain.cells");
+}
