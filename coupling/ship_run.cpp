@@ -86,10 +86,11 @@ RadiationStateSpace fit_memory(const RadiationData& data, const ShipScenario& sc
   RadiationData fitted = data;
   if (usable < data.omegas.size()) {
     if (usable < 4) {
-      throw std::runtime_error(
+      throw core::InputError(
+          sc.source, 0, "database.omegas",
           label + ": the damping is negative from the fourth database frequency on (" +
-          std::to_string(data.omegas[usable]) +
-          " rad/s): too few frequencies for the radiation memory fit; check database.omegas");
+              std::to_string(data.omegas[usable]) +
+              " rad/s): too few frequencies for the radiation memory fit");
     }
     fitted.omegas.resize(usable);
     fitted.added_mass.resize(usable);
