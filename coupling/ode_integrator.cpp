@@ -474,19 +474,6 @@ CvodeIntegrator::Diagnostics CvodeIntegrator::diagnostics() const {
   check_cvode(CVodeGetNumErrTestFails(mem, &d.error_test_failures), "CVodeGetNumErrTestFails");
   check_cvode(CVodeGetNumNonlinSolvConvFails(mem, &d.convergence_failures),
               "CVodeGetNumNonlinSolvConvFails");
-  check_cvode(CVodeGetLastOrder(mem, &d.last_order), "CVodeGetLastOrder");
-  check_cvode(CVodeGetLastStep(mem, &d.last_step), "CVodeGetLastStep");
-  const Eigen::Index n = y_.size();
-  if (n > 0) {
-    VectorPtr ele(N_VNew_Serial(n, impl_->ctx.get()));
-    check_created(ele, "N_VNew_Serial");
-    VectorPtr w(N_VNew_Serial(n, impl_->ctx.get()));
-    check_created(w, "N_VNew_Serial");
-    check_cvode(CVodeGetEstLocalErrors(mem, ele.get()), "CVodeGetEstLocalErrors");
-    check_cvode(CVodeGetErrWeights(mem, w.get()), "CVodeGetErrWeights");
-    const Eigen::VectorXd e = map(ele.get()).cwiseProduct(map(w.get())).cwiseAbs();
-    e.maxCoeff(&d.worst_component);
-  }
   return d;
 }
 

@@ -109,15 +109,11 @@ class CvodeIntegrator final : public OdeIntegrator {
   // difference-quotient ones, since the last (re)start.
   long jacobian_evaluations() const;
   long jacobian_rhs_evaluations() const;
-  // Why the steps are the size they are: CVODE's counters of failed error tests and
-  // nonlinear convergence failures, the last order and step, and the component whose
-  // weighted local error estimate was the largest on the last step.
+  // Why the steps are the size they are: CVODE's counters of failed error tests and of
+  // nonlinear convergence failures since the last (re)start.
   struct Diagnostics {
     long error_test_failures = 0;
     long convergence_failures = 0;
-    int last_order = 0;
-    double last_step = 0.0;
-    Eigen::Index worst_component = -1;
   };
   Diagnostics diagnostics() const;
 
