@@ -159,6 +159,7 @@ void CfdFloodwater::start(double t0, const ShipKinematics& k0) {
   c.pressure_solver = options_.pressure_solver;
   c.pressure_tolerance = options_.pressure_tolerance;
   c.face_weight = options_.face_weight;
+  c.air.model = options_.air;
   c.frame_origin = Eigen::Vector3d(0.0, 0.0, options_.design_draft);
   c.frame_motion = [this](double t) { return frame_motion(t); };
   c.initial_water = [](const Eigen::Vector3d&) { return 0.0; };  // set exactly below

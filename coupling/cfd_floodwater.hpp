@@ -79,6 +79,10 @@ struct CfdFloodwaterOptions {
   // The weight of the faces (ns/mixture.hpp): kLevel keeps the floodwater of a heeled ship at
   // rest, where the arithmetic face density drives spurious currents.
   ns::FaceWeight face_weight = ns::FaceWeight::kLevel;
+  // The air in the domain: a gas cushions air caught in a corner of the hold, where
+  // incompressible air must leave at once through whatever gap is left (5e4 m/s at the
+  // damaged prr1-like's opening, docs/validation/cfd-coupling.md).
+  ns::AirModel air = ns::AirModel::kIsothermal;
 };
 
 class CfdFloodwater final : public FloodwaterModel {

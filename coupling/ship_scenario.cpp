@@ -98,6 +98,11 @@ ShipScenario read_ship_scenario(const std::filesystem::path& file,
       if (cfd.face_weight != "level" && cfd.face_weight != "arithmetic") {
         c->fail("face_weight", "unknown '" + cfd.face_weight + "' (level | arithmetic)");
       }
+      cfd.air = c->string_or("air", cfd.air);
+      if (cfd.air != "isothermal" && cfd.air != "adiabatic" && cfd.air != "incompressible") {
+        c->fail("air",
+                "unknown air model '" + cfd.air + "' (isothermal | adiabatic | incompressible)");
+      }
       c->reject_unknown_keys();
     }
     if (f->has("compartments")) s.compartments = f->path("compartments");
@@ -300,7 +305,8 @@ std::string resolved_toml(const ShipScenario& s) {
       << "   # largest NS step\npressure_solver = \"" << s.cfd.pressure_solver
       << "\"   # cholmod | cg | cg_mg\n"
       << "sea_extent_m = " << s.cfd.sea_extent_m << "   # the sea box around the damage\n"
-      << "face_weight = \"" << s.cfd.face_weight << "\"   # level | arithmetic\n";
+      << "face_weight = \"" << s.cfd.face_weight << "\"   # level | arithmetic\n"
+      << "air = \"" << s.cfd.air << "\"   # isothermal | adiabatic | incompressible\n";
     if (!s.cfd.compartments.empty()) {
       o << "compartments = ";
       list(s.cfd.compartments, true);

@@ -70,6 +70,11 @@ struct ShipScenario {
     // The faces' weight (ns/mixture.hpp): "level" (at rest to round-off when heeled) or
     // "arithmetic" (the face density; spurious currents when gravity is oblique to the grid).
     std::string face_weight = "level";
+    // The hold's air (ns/ns_case.hpp AirModel): "isothermal" (default), "adiabatic" or
+    // "incompressible" (the thesis's, Sec. 5.1). Incompressible air caught at the damage
+    // opening's top corner of the damaged prr1-like blew the CFD decay up at 37 s; as an
+    // isothermal gas it cushions (docs/validation/cfd-coupling.md).
+    std::string air = "isothermal";
   } cfd;
   double coupling_step = 0.02;  // s, [time] coupling_step (cfd only)
   double vtk_every = 0.0;       // s, [time] vtk_every: CFD snapshots for ParaView (0: none)

@@ -90,6 +90,8 @@ TEST(CliShip, BadShipCasesNameTheKeyAndWriteNothing) {
        "floodwater.initial_volumes_m3.DB2"},
       {rao + " --set 'motion.free=[\"surge\"]'", "motion.free"},
       {rao + " --set time.end=-1", "time.end"},
+      {kScen + "prr1-like-damaged-decay-cfd.toml --set 'floodwater.cfd.air=\"steam\"'",
+       "floodwater.cfd.air"},
   };
   for (const auto& c : cases) {
     const auto r = run("run " + c.args + " --out " + d.string());
