@@ -153,6 +153,21 @@ void CfdFloodwater::start(double t0, const ShipKinematics& k0) {
                                             Eigen::Vector3d(e.x(), e.y(), 0.0));
       return options_.design_draft + (eta - e.z()) / frame.rotation(2, 2);
     };
+    if (!options_.wave.components.empty()) {
+      // Below the calm surface the wave's pressure decays as e^{K Z} (the Froude-Krylov
+      // pressure that the hull and the quasi-static openings see, Eq. 6.20's potential);
+      // the column to the elevation above carries it undecayed. The difference gives the
+      // inflow the wave's velocity (tests/ns/verification_wave_inflow.cpp).
+      const double rho_g = options_.fluids.water_density * options_.gravity;
+      c.sea_wave_pressure = [this, rho_g](const Eigen::Vector3d& x, double t) {
+        const ShipFrame frame(kinematics_at(t).x, options_.design_draft);
+        const Eigen::Vector3d e = frame.to_earth(x);
+        if (e.z() >= 0.0) return 0.0;
+        const double ramp = options_.wave_ramp_time;
+        return rho_g * (wave_pressure_head(options_.wave, ramp, t, e) -
+                        wave_pressure_head(options_.wave, ramp, t, {e.x(), e.y(), 0.0}));
+      };
+    }
   }
   c.fluids = options_.fluids;
   c.time_step = options_.time_step;
@@ -365,8 +380,8 @@ std::string CfdFloodwater::describe() const {
   if (domain_.has_sea) o << ", sea " << sea;
   o << "), " << g.blocked_face_count() << " plate faces";
   if (domain_.has_sea && !options_.wave.components.empty()) {
-    o << "; note: the sea box's sides carry the incident wave's elevation, not yet its "
-         "velocity (thesis Eq. 6.20)";
+    o << "; WARNING: a wave trough that falls a cell row at the sea box's sides can start "
+         "air jets there (docs/validation/cfd-coupling.md)";
   }
   for (const auto& of : domain_.openings) {
     const Opening& op = compartments_.openings[static_cast<std::size_t>(of.opening)];

@@ -54,12 +54,16 @@ namespace seaflood::coupling {
 //   still water up to the sea's surface above it, the linear incident wave's elevation
 //   (Eq. 6.21) at the column's earth position, hydrostatic below it with the solver's own
 //   discrete weights (hydrostatic_side.hpp: still water at the outside level stays at rest);
-//   inflow carries water below the surface and air above. The wave's pressure decay with
-//   depth (Froude-Krylov), its velocity (the boundary of thesis Sec. 6.1.6, Eq. 6.20) and the
-//   diffraction and radiation at the boundary are left out: the sea's velocity there is
-//   zero-gradient. The sea cells start at rest below the calm surface; their walls (the
-//   shell seen from outside, the box's bottom) load the ship with nothing: that pressure is
-//   strip theory's (the hull's Froude-Krylov load).
+//   inflow carries water below the surface and air above. Below the calm surface the
+//   column takes the wave's pressure decay with depth (Froude-Krylov, e^{K Z}): the sides
+//   hold the incident wave's pressure, and the flow they drive in is the wave's velocity
+//   (thesis Sec. 6.1.6 imposes that velocity, Eq. 6.20's potential; in the linear wave one
+//   fixes the other; tests/ns/verification_wave_inflow.cpp: within 7% in a box of sea).
+//   The diffraction and radiation at the boundary are left out; the tangential velocity
+//   there is zero-gradient. A trough that leaves its cell row at a side starts air jets
+//   there (docs/validation/cfd-coupling.md): open. The sea cells start at rest below the calm
+//   surface; their walls (the shell seen from outside, the box's bottom) load the ship with
+//   nothing: that pressure is strip theory's (the hull's Froude-Krylov load).
 struct CfdFloodwaterOptions {
   NsDomainOptions domain;
   // Per compartment of the file (empty: none): start it at the calm sea level of the

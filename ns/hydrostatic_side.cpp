@@ -35,20 +35,20 @@ OpenBoundaryValues::OpenBoundaryValues(const RectilinearGrid& grid,
                                        const DomainBoundaries& boundaries,
                                        const FluidProperties& fluids,
                                        const Eigen::Vector3d& gravity) {
-  build(grid, boundaries, fluids, gravity, nullptr, 0.0);
+  build(grid, boundaries, fluids, gravity, nullptr, 0.0, nullptr);
 }
 
 OpenBoundaryValues::OpenBoundaryValues(const RectilinearGrid& grid,
                                        const DomainBoundaries& boundaries,
                                        const FluidProperties& fluids,
                                        const Eigen::Vector3d& gravity, const SeaLevel& sea,
-                                       double time) {
-  build(grid, boundaries, fluids, gravity, &sea, time);
+                                       double time, const SeaWavePressure& wave) {
+  build(grid, boundaries, fluids, gravity, &sea, time, wave ? &wave : nullptr);
 }
 
 void OpenBoundaryValues::build(const RectilinearGrid& grid, const DomainBoundaries& boundaries,
                                const FluidProperties& fluids, const Eigen::Vector3d& gravity,
-                               const SeaLevel* sea, double time) {
+                               const SeaLevel* sea, double time, const SeaWavePressure* wave) {
   const int nz = grid.cells(2);
   const double g = -gravity.z();
   const bool oblique = std::hypot(gravity.x(), gravity.y()) > 1e-12 * gravity.norm();
@@ -110,7 +110,8 @@ void OpenBoundaryValues::build(const RectilinearGrid& grid, const DomainBoundari
       for (int k = 0; k < nz; ++k) {
         ijk[2] = k;
         const int f = grid.face_index(axis, ijk[0], ijk[1], ijk[2]);
-        face_pressure_[axis][f] = p[k];
+        x[2] = grid.centres(2)[k];
+        face_pressure_[axis][f] = p[k] + (wave != nullptr ? (*wave)(x, time) : 0.0);
         face_alpha_[axis][f] = a[k];
       }
     }

@@ -41,6 +41,13 @@ namespace seaflood::ns {
 // FaceWeight::kLevel, mixture.hpp; a face at the cut row balances whatever value it has).
 using SeaLevel = std::function<double(double x, double y, double time)>;
 
+// A wave's pressure less the column above to its level, at the point x of a hydrostatic side
+// (grid frame) at time t, Pa. The column to the local elevation is the long-wave limit: a
+// linear wave's dynamic pressure decays as e^{K Z} below the calm surface (thesis Eq. 6.20's
+// potential), and it is this decay that gives the inflow the wave's velocity profile; the
+// coupling (coupling/cfd_floodwater.cpp) supplies rho g eta (e^{K Z} - 1) below Z = 0.
+using SeaWavePressure = std::function<double(const Eigen::Vector3d& x, double time)>;
+
 // The atmosphere's hydrostatic pressure at x (Pa): rho_a g . (x - x_top), x_top the centre of
 // the domain's top face, where the solver's datum p = 0 lies.
 double atmosphere_pressure(const RectilinearGrid& grid, const FluidProperties& fluids,
@@ -52,10 +59,11 @@ class OpenBoundaryValues {
   // gravity: in the grid's frame (m/s^2); the hydrostatic sides' fixed still-water levels.
   OpenBoundaryValues(const RectilinearGrid& grid, const DomainBoundaries& boundaries,
                      const FluidProperties& fluids, const Eigen::Vector3d& gravity);
-  // Every face of the hydrostatic sides from the sea's level at time t.
+  // Every face of the hydrostatic sides from the sea's level at time t, plus the wave's
+  // pressure when `wave` is set.
   OpenBoundaryValues(const RectilinearGrid& grid, const DomainBoundaries& boundaries,
                      const FluidProperties& fluids, const Eigen::Vector3d& gravity,
-                     const SeaLevel& sea, double time);
+                     const SeaLevel& sea, double time, const SeaWavePressure& wave = {});
 
   // Dirichlet pressure on the open face (Pa) and the alpha of fluid entering through it.
   double pressure(const OpenFace& face) const {
@@ -86,7 +94,7 @@ class OpenBoundaryValues {
   }
   void build(const RectilinearGrid& grid, const DomainBoundaries& boundaries,
              const FluidProperties& fluids, const Eigen::Vector3d& gravity, const SeaLevel* sea,
-             double time);
+             double time, const SeaWavePressure* wave);
   // The pressure and inflow fraction of a column of nz faces facing still water to `level`
   // (the discrete column of the header's first paragraph, from top_pressure at z_max).
   static void column(const RectilinearGrid& grid, const FluidProperties& fluids, double g,

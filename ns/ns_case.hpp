@@ -66,6 +66,9 @@ struct NsCase {
   // of faces of the hydrostatic sides faces still water to its level z_s(x, y, t), and the
   // sides' fixed still-water levels are not used.
   SeaLevel sea;
+  // With `sea`: the wave's pressure beyond the column to its level on the hydrostatic sides
+  // (hydrostatic_side.hpp); empty: none (the long-wave limit).
+  SeaWavePressure sea_wave_pressure;
   TimeStepControl time_step;
   // Face values of the volume-fraction transport: CICSAM (thesis App. B.7) or HRIC.
   CicsamAdvection::FaceScheme vof_scheme = CicsamAdvection::FaceScheme::kCicsam;

@@ -210,8 +210,8 @@ void Solver::start_trapped_air_at_atmospheric_pressure() {
 OpenBoundaryValues Solver::open_boundary_values() const {
   const Eigen::Vector3d gravity = frame_motion(time_).gravity;
   if (case_.sea) {
-    return OpenBoundaryValues(case_.grid, case_.boundaries, case_.fluids, gravity, case_.sea,
-                              time_);
+    return OpenBoundaryValues(case_.grid, case_.boundaries, case_.fluids, gravity, case_.sea, time_,
+                              case_.sea_wave_pressure);
   }
   return OpenBoundaryValues(case_.grid, case_.boundaries, case_.fluids, gravity);
 }

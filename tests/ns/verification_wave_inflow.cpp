@@ -1,0 +1,154 @@
+// A linear progressive wave carried into a box of sea by its open sides: with the wave's
+// pressure on the hydrostatic sides (NsCase::sea_wave_pressure), the velocity inside is the
+// wave's (Airy theory, the potential of thesis Eq. 6.20); with the column to the local
+// elevation alone (the long-wave limit) it is not: it does not decay with depth.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <vector>
+
+#include "ns/solver.hpp"
+
+namespace seaflood::ns {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kG = 9.81, kRho = 1000.0;
+// A 2-D box 5 m long of sea 15 m deep under 3 m of air (z = 0 the calm surface), cells
+// 0.25 m. The wave: amplitude 0.1 m, omega 1.5 rad/s (27 m long, steepness ka = 0.023:
+// linear), its crest and trough within the cell rows next to z = 0; the box is 0.18 of a
+// wavelength. A 0.3 m wave, whose trough leaves those rows at the open sides, starts air
+// jets there (10-50 m/s within a period of the ramp's end, docs/validation/cfd-coupling.md):
+// an open fault of the sides in waves, not of the wave pressure.
+constexpr double kLength = 5.0, kDepth = 15.0, kAir = 3.0, kCell = 0.25;
+constexpr double kAmplitude = 0.1, kOmega = 1.5;
+constexpr double kPeriod = 2.0 * kPi / kOmega;
+constexpr double kRamp = 5.0 * kPeriod;  // s: the wave grows over five periods
+
+// The finite-depth dispersion relation omega^2 = g k tanh(k h), by Newton from deep water.
+double wavenumber() {
+  double k = kOmega * kOmega / kG;
+  for (int it = 0; it < 50; ++it) {
+    const double f = kG * k * std::tanh(k * kDepth) - kOmega * kOmega;
+    const double df =
+        kG * std::tanh(k * kDepth) + kG * k * kDepth / std::pow(std::cosh(k * kDepth), 2);
+    k -= f / df;
+  }
+  return k;
+}
+
+double ramp(double t) { return t >= kRamp ? 1.0 : 0.5 * (1.0 - std::cos(kPi * t / kRamp)); }
+
+struct Airy {
+  double k = wavenumber();
+  double eta(double x, double t) const {
+    return ramp(t) * kAmplitude * std::cos(k * x - kOmega * t);
+  }
+  // Horizontal and vertical velocity (m/s) at (x, z), z below the calm surface.
+  double u(double x, double z, double t) const {
+    return ramp(t) * kAmplitude * kOmega * std::cosh(k * (z + kDepth)) / std::sinh(k * kDepth) *
+           std::cos(k * x - kOmega * t);
+  }
+  double w(double x, double z, double t) const {
+    return ramp(t) * kAmplitude * kOmega * std::sinh(k * (z + kDepth)) / std::sinh(k * kDepth) *
+           std::sin(k * x - kOmega * t);
+  }
+  // The dynamic pressure less the column to the local elevation, rho g eta (cosh / cosh - 1)
+  // below the calm surface; above it the column to the elevation is the linear pressure.
+  double pressure_beyond_column(double x, double z, double t) const {
+    if (z >= 0.0) return 0.0;
+    return kRho * kG * eta(x, t) * (std::cosh(k * (z + kDepth)) / std::cosh(k * kDepth) - 1.0);
+  }
+};
+
+NsCase wave_box(bool wave_pressure) {
+  NsCase c{RectilinearGrid::uniform(
+      {0.0, 0.0, -kDepth}, {kLength, 1.0, kAir},
+      {static_cast<int>(kLength / kCell), 1, static_cast<int>((kDepth + kAir) / kCell)})};
+  c.boundaries.kind.fill(BoundaryKind::kFreeSlipWall);
+  c.boundaries.kind[static_cast<int>(Side::kXMin)] = BoundaryKind::kHydrostatic;
+  c.boundaries.kind[static_cast<int>(Side::kXMax)] = BoundaryKind::kHydrostatic;
+  c.boundaries.kind[static_cast<int>(Side::kZMax)] = BoundaryKind::kAtmosphere;
+  c.gravity = {0.0, 0.0, -kG};
+  c.fluids.water_density = kRho;
+  c.initial_water = [](const Eigen::Vector3d& p) { return p.z() < 0.0 ? 1.0 : 0.0; };
+  const Airy airy;
+  c.sea = [airy](double x, double, double t) { return airy.eta(x, t); };
+  if (wave_pressure) {
+    c.sea_wave_pressure = [airy](const Eigen::Vector3d& x, double t) {
+      return airy.pressure_beyond_column(x.x(), x.z(), t);
+    };
+  }
+  c.time_step.courant_limit = 0.5;
+  c.time_step.max_step = kPeriod / 100.0;
+  return c;
+}
+
+// The first harmonic (complex amplitude at omega, m/s) of the x-face velocity nearest
+// (x, z) and of the z-face velocity likewise, from the numerical run and from Airy, over four
+// periods after the ramp and one more period, sampled 40 times a period. The box's own
+// free-surface modes (the sides hold the pressure: phi = 0 there, the first at 2.5 rad/s
+// for this box) are excited by the start and not radiated away; the harmonic at the wave's
+// frequency leaves them out.
+struct Harmonics {
+  std::complex<double> u, w, u_airy, w_airy;
+};
+
+std::vector<Harmonics> run(bool wave_pressure, const std::vector<double>& depths) {
+  Solver solver(wave_box(wave_pressure));
+  const RectilinearGrid& g = solver.grid();
+  const double x = 0.5 * kLength;
+  const int i_face = static_cast<int>(std::lround(x / kCell));
+  const int i_cell = static_cast<int>(x / kCell);
+  const Airy airy;
+  std::vector<Harmonics> h(depths.size());
+  constexpr int kSamples = 40, kPeriods = 4;
+  for (int n = 1; n <= kSamples * kPeriods; ++n) {
+    const double t = kRamp + kPeriod + n * kPeriod / kSamples;
+    solver.advance_to(t);
+    const std::complex<double> weight = std::polar(2.0 / (kSamples * kPeriods), kOmega * t);
+    for (std::size_t d = 0; d < depths.size(); ++d) {
+      const int k_cell = static_cast<int>((depths[d] + kDepth) / kCell);
+      const int k_face = static_cast<int>(std::lround((depths[d] + kDepth) / kCell));
+      const double xu = g.nodes(0)[i_face], zu = g.centres(2)[k_cell];
+      const double xw = g.centres(0)[i_cell], zw = g.nodes(2)[k_face];
+      h[d].u += weight * solver.fields().velocity[0][g.face_index(0, i_face, 0, k_cell)];
+      h[d].w += weight * solver.fields().velocity[2][g.face_index(2, i_cell, 0, k_face)];
+      h[d].u_airy += weight * airy.u(xu, zu, t);
+      h[d].w_airy += weight * airy.w(xw, zw, t);
+    }
+  }
+  return h;
+}
+
+// Mid-box at 2 m (Airy's decay cosh k(z + h) / sinh k h: 0.64 of the surface's) and 6 m
+// (0.25) below the calm surface. Measured: errors of 5-7% of the harmonic's amplitude in u
+// and w at both depths; the column alone 27-260%. The limit, 10%: the wave's amplitude is
+// 0.4 of a cell, so the surface's position (which the sides' inflow fraction and the
+// pressure's rows follow) is resolved to a fraction of its amplitude only, and the spurious
+// air currents over the surface (up to 0.9 m/s) leave their mark on the top water row. The
+// column alone misses the decay: its velocity is nearly uniform in depth.
+TEST(WaveInflow, OpenSidesCarryTheAiryVelocityWithTheWavePressure) {
+  const std::vector<double> depths = {-2.0, -6.0};
+  const auto with = run(true, depths);
+  const auto without = run(false, depths);
+  for (std::size_t d = 0; d < depths.size(); ++d) {
+    const double u_ref = std::abs(with[d].u_airy), w_ref = std::abs(with[d].w_airy);
+    const double eu = std::abs(with[d].u - with[d].u_airy) / u_ref;
+    const double ew = std::abs(with[d].w - with[d].w_airy) / w_ref;
+    const double eu0 = std::abs(without[d].u - without[d].u_airy) / u_ref;
+    const double ew0 = std::abs(without[d].w - without[d].w_airy) / w_ref;
+    std::printf(
+        "z = %.1f m: Airy |u| %.4f |w| %.4f m/s; error with the wave pressure u %.3f "
+        "w %.3f, with the column alone u %.3f w %.3f\n",
+        depths[d], u_ref, w_ref, eu, ew, eu0, ew0);
+    EXPECT_LT(eu, 0.1) << depths[d];
+    EXPECT_LT(ew, 0.1) << depths[d];
+  }
+  EXPECT_GT(std::abs(without[1].u - without[1].u_airy) / std::abs(without[1].u_airy), 0.3);
+}
+
+}  // namespace
+}  // namespace seaflood::ns
