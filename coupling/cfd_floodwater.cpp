@@ -379,10 +379,6 @@ std::string CfdFloodwater::describe() const {
   }
   if (domain_.has_sea) o << ", sea " << sea;
   o << "), " << g.blocked_face_count() << " plate faces";
-  if (domain_.has_sea && !options_.wave.components.empty()) {
-    o << "; WARNING: a wave trough that falls a cell row at the sea box's sides can start "
-         "air jets there (docs/validation/cfd-coupling.md)";
-  }
   for (const auto& of : domain_.openings) {
     const Opening& op = compartments_.openings[static_cast<std::size_t>(of.opening)];
     o << "; " << op.name << " " << of.faces.size() << " faces, " << of.area << " m^2 (opening "

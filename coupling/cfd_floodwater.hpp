@@ -60,8 +60,7 @@ namespace seaflood::coupling {
 //   (thesis Sec. 6.1.6 imposes that velocity, Eq. 6.20's potential; in the linear wave one
 //   fixes the other; tests/ns/verification_wave_inflow.cpp: within 7% in a box of sea).
 //   The diffraction and radiation at the boundary are left out; the tangential velocity
-//   there is zero-gradient. A trough that leaves its cell row at a side starts air jets
-//   there (docs/validation/cfd-coupling.md): open. The sea cells start at rest below the calm
+//   there is zero-gradient. The sea cells start at rest below the calm
 //   surface; their walls (the shell seen from outside, the box's bottom) load the ship with
 //   nothing: that pressure is strip theory's (the hull's Froude-Krylov load).
 struct CfdFloodwaterOptions {

@@ -111,7 +111,8 @@ void OpenBoundaryValues::build(const RectilinearGrid& grid, const DomainBoundari
         ijk[2] = k;
         const int f = grid.face_index(axis, ijk[0], ijk[1], ijk[2]);
         x[2] = grid.centres(2)[k];
-        face_pressure_[axis][f] = p[k] + (wave != nullptr ? (*wave)(x, time) : 0.0);
+        // (the wave's pressure is the water's: a row in the air of a trough keeps the air's)
+        face_pressure_[axis][f] = p[k] + (wave != nullptr ? a[k] * (*wave)(x, time) : 0.0);
         face_alpha_[axis][f] = a[k];
       }
     }

@@ -45,7 +45,9 @@ using SeaLevel = std::function<double(double x, double y, double time)>;
 // (grid frame) at time t, Pa. The column to the local elevation is the long-wave limit: a
 // linear wave's dynamic pressure decays as e^{K Z} below the calm surface (thesis Eq. 6.20's
 // potential), and it is this decay that gives the inflow the wave's velocity profile; the
-// coupling (coupling/cfd_floodwater.cpp) supplies rho g eta (e^{K Z} - 1) below Z = 0.
+// coupling (coupling/cfd_floodwater.cpp) supplies rho g eta (e^{K Z} - 1) below Z = 0. A face
+// takes it in proportion to the water of its row outside: a row in the air of a trough
+// (below Z = 0, above the surface) keeps the air's pressure.
 using SeaWavePressure = std::function<double(const Eigen::Vector3d& x, double time)>;
 
 // The atmosphere's hydrostatic pressure at x (Pa): rho_a g . (x - x_top), x_top the centre of

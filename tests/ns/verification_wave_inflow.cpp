@@ -19,11 +19,10 @@ constexpr double kG = 9.81, kRho = 1000.0;
 // A 2-D box 5 m long of sea 15 m deep under 3 m of air (z = 0 the calm surface), cells
 // 0.25 m. The wave: amplitude 0.1 m, omega 1.5 rad/s (27 m long, steepness ka = 0.023:
 // linear), its crest and trough within the cell rows next to z = 0; the box is 0.18 of a
-// wavelength. A 0.3 m wave, whose trough leaves those rows at the open sides, starts air
-// jets there (10-50 m/s within a period of the ramp's end, docs/validation/cfd-coupling.md):
-// an open fault of the sides in waves, not of the wave pressure.
+// wavelength. (A 0.3 m wave, below, checks the sides when the trough leaves those rows.)
 constexpr double kLength = 5.0, kDepth = 15.0, kAir = 3.0, kCell = 0.25;
 constexpr double kAmplitude = 0.1, kOmega = 1.5;
+constexpr double kSteepAmplitude = 0.3;  // m: its trough falls below the row under z = 0
 constexpr double kPeriod = 2.0 * kPi / kOmega;
 constexpr double kRamp = 5.0 * kPeriod;  // s: the wave grows over five periods
 
@@ -42,17 +41,18 @@ double wavenumber() {
 double ramp(double t) { return t >= kRamp ? 1.0 : 0.5 * (1.0 - std::cos(kPi * t / kRamp)); }
 
 struct Airy {
+  double amplitude = kAmplitude;
   double k = wavenumber();
   double eta(double x, double t) const {
-    return ramp(t) * kAmplitude * std::cos(k * x - kOmega * t);
+    return ramp(t) * amplitude * std::cos(k * x - kOmega * t);
   }
   // Horizontal and vertical velocity (m/s) at (x, z), z below the calm surface.
   double u(double x, double z, double t) const {
-    return ramp(t) * kAmplitude * kOmega * std::cosh(k * (z + kDepth)) / std::sinh(k * kDepth) *
+    return ramp(t) * amplitude * kOmega * std::cosh(k * (z + kDepth)) / std::sinh(k * kDepth) *
            std::cos(k * x - kOmega * t);
   }
   double w(double x, double z, double t) const {
-    return ramp(t) * kAmplitude * kOmega * std::sinh(k * (z + kDepth)) / std::sinh(k * kDepth) *
+    return ramp(t) * amplitude * kOmega * std::sinh(k * (z + kDepth)) / std::sinh(k * kDepth) *
            std::sin(k * x - kOmega * t);
   }
   // The dynamic pressure less the column to the local elevation, rho g eta (cosh / cosh - 1)
@@ -63,7 +63,7 @@ struct Airy {
   }
 };
 
-NsCase wave_box(bool wave_pressure) {
+NsCase wave_box(bool wave_pressure, double amplitude = kAmplitude) {
   NsCase c{RectilinearGrid::uniform(
       {0.0, 0.0, -kDepth}, {kLength, 1.0, kAir},
       {static_cast<int>(kLength / kCell), 1, static_cast<int>((kDepth + kAir) / kCell)})};
@@ -74,7 +74,8 @@ NsCase wave_box(bool wave_pressure) {
   c.gravity = {0.0, 0.0, -kG};
   c.fluids.water_density = kRho;
   c.initial_water = [](const Eigen::Vector3d& p) { return p.z() < 0.0 ? 1.0 : 0.0; };
-  const Airy airy;
+  Airy airy;
+  airy.amplitude = amplitude;
   c.sea = [airy](double x, double, double t) { return airy.eta(x, t); };
   if (wave_pressure) {
     c.sea_wave_pressure = [airy](const Eigen::Vector3d& x, double t) {
@@ -148,6 +149,25 @@ TEST(WaveInflow, OpenSidesCarryTheAiryVelocityWithTheWavePressure) {
     EXPECT_LT(ew, 0.1) << depths[d];
   }
   EXPECT_GT(std::abs(without[1].u - without[1].u_airy) / std::abs(without[1].u_airy), 0.3);
+}
+
+// A wave three times higher, whose trough falls below the cell row under the calm surface
+// at the sides: those rows' faces are in air outside, and the wave's pressure (the water's)
+// must not reach them. It did once: 80 Pa of water pressure on air faces blew air in at
+// 50 m/s within a period. The air over a wave moves faster than the water (VOF's spurious
+// air currents, 1.6 m/s measured, the water's orbital speed at the surface 0.45 m/s); the
+// limit, 3 m/s, is what the column alone gives (3.1 m/s measured).
+TEST(WaveInflow, ATroughBelowACellRowStartsNoAirJet) {
+  Solver solver(wave_box(true, kSteepAmplitude));
+  double fastest = 0.0;
+  for (int n = 1; n <= 40; ++n) {
+    solver.advance_to(n * (kRamp + 2.0 * kPeriod) / 40.0);
+    for (const auto& component : solver.fields().velocity)
+      fastest = std::max(fastest, component.lpNorm<Eigen::Infinity>());
+  }
+  std::printf("largest speed over %.1f s: %.3f m/s (orbital speed at the surface %.3f m/s)\n",
+              kRamp + 2.0 * kPeriod, fastest, kSteepAmplitude * kOmega);
+  EXPECT_LT(fastest, 3.0);
 }
 
 }  // namespace
