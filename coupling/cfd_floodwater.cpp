@@ -3,13 +3,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <istream>
 #include <limits>
+#include <ostream>
 #include <sstream>
 #include <stdexcept>
 
 #include "core/input_error.hpp"
 #include "coupling/quasi_static_flooding.hpp"
 #include "coupling/ship_frame.hpp"
+#include "ns/checkpoint.hpp"
 #include "ns/monitors.hpp"
 #include "ns/plane_fraction.hpp"
 #include "ns/solver.hpp"
@@ -82,6 +86,57 @@ ns::FrameMotion CfdFloodwater::frame_motion(double t) const {
   return m;
 }
 
+// The NS solver over the domain, its water not yet set (start() or restore_state() does).
+void CfdFloodwater::make_solver() {
+  ns::NsCase c(domain_.grid);
+  c.boundaries = domain_.boundaries;
+  if (domain_.has_sea) {
+    // The sea's surface above the grid point (x, y): the ship-axes height z where the earth
+    // height Z(x, y, z) = Z_O + R_2 . (p - O) equals the wave's elevation there (linear in
+    // z; the elevation taken at the point's earth position at the design waterline).
+    c.sea = [this](double x, double y, double t) {
+      const ShipFrame frame(kinematics_at(t).x, options_.design_draft);
+      const Eigen::Vector3d at_waterline(x, y, options_.design_draft);
+      const Eigen::Vector3d e = frame.to_earth(at_waterline);
+      const double eta = wave_pressure_head(options_.wave, options_.wave_ramp_time, t,
+                                            Eigen::Vector3d(e.x(), e.y(), 0.0));
+      return options_.design_draft + (eta - e.z()) / frame.rotation(2, 2);
+    };
+    if (!options_.wave.components.empty()) {
+      // Below the calm surface the wave's pressure decays as e^{K Z} (the Froude-Krylov
+      // pressure that the hull and the quasi-static openings see, Eq. 6.20's potential);
+      // the column to the elevation above carries it undecayed. The difference gives the
+      // inflow the wave's velocity (tests/ns/verification_wave_inflow.cpp).
+      const double rho_g = options_.fluids.water_density * options_.gravity;
+      c.sea_wave_pressure = [this, rho_g](const Eigen::Vector3d& x, double t) {
+        const ShipFrame frame(kinematics_at(t).x, options_.design_draft);
+        const Eigen::Vector3d e = frame.to_earth(x);
+        if (e.z() >= 0.0) return 0.0;
+        const double ramp = options_.wave_ramp_time;
+        return rho_g * (wave_pressure_head(options_.wave, ramp, t, e) -
+                        wave_pressure_head(options_.wave, ramp, t, {e.x(), e.y(), 0.0}));
+      };
+    }
+  }
+  c.fluids = options_.fluids;
+  c.time_step = options_.time_step;
+  c.pressure_solver = options_.pressure_solver;
+  c.pressure_tolerance = options_.pressure_tolerance;
+  c.face_weight = options_.face_weight;
+  c.air.model = options_.air;
+  c.frame_origin = Eigen::Vector3d(0.0, 0.0, options_.design_draft);
+  c.frame_motion = [this](double t) { return frame_motion(t); };
+  c.initial_water = [](const Eigen::Vector3d&) { return 0.0; };  // set exactly below
+  c.initial_subsamples = 1;
+  solver_ = std::make_unique<ns::Solver>(std::move(c));
+  const ns::RectilinearGrid& g = domain_.grid;
+  compartment_cells_.assign(static_cast<std::size_t>(g.cell_count()), 0);
+  for (int cell = 0; cell < g.cell_count(); ++cell) {
+    compartment_cells_[static_cast<std::size_t>(cell)] =
+        domain_.cell_compartment[static_cast<std::size_t>(cell)] >= 0 ? 1 : 0;
+  }
+}
+
 void CfdFloodwater::start(double t0, const ShipKinematics& k0) {
   t0_ = t1_ = t0;
   k0_ = k1_ = k0;
@@ -139,57 +194,15 @@ void CfdFloodwater::start(double t0, const ShipKinematics& k0) {
     }
     level[static_cast<std::size_t>(ci)] = 0.5 * (lo + hi);
   }
-  ns::NsCase c(domain_.grid);
-  c.boundaries = domain_.boundaries;
-  if (domain_.has_sea) {
-    // The sea's surface above the grid point (x, y): the ship-axes height z where the earth
-    // height Z(x, y, z) = Z_O + R_2 . (p - O) equals the wave's elevation there (linear in
-    // z; the elevation taken at the point's earth position at the design waterline).
-    c.sea = [this](double x, double y, double t) {
-      const ShipFrame frame(kinematics_at(t).x, options_.design_draft);
-      const Eigen::Vector3d at_waterline(x, y, options_.design_draft);
-      const Eigen::Vector3d e = frame.to_earth(at_waterline);
-      const double eta = wave_pressure_head(options_.wave, options_.wave_ramp_time, t,
-                                            Eigen::Vector3d(e.x(), e.y(), 0.0));
-      return options_.design_draft + (eta - e.z()) / frame.rotation(2, 2);
-    };
-    if (!options_.wave.components.empty()) {
-      // Below the calm surface the wave's pressure decays as e^{K Z} (the Froude-Krylov
-      // pressure that the hull and the quasi-static openings see, Eq. 6.20's potential);
-      // the column to the elevation above carries it undecayed. The difference gives the
-      // inflow the wave's velocity (tests/ns/verification_wave_inflow.cpp).
-      const double rho_g = options_.fluids.water_density * options_.gravity;
-      c.sea_wave_pressure = [this, rho_g](const Eigen::Vector3d& x, double t) {
-        const ShipFrame frame(kinematics_at(t).x, options_.design_draft);
-        const Eigen::Vector3d e = frame.to_earth(x);
-        if (e.z() >= 0.0) return 0.0;
-        const double ramp = options_.wave_ramp_time;
-        return rho_g * (wave_pressure_head(options_.wave, ramp, t, e) -
-                        wave_pressure_head(options_.wave, ramp, t, {e.x(), e.y(), 0.0}));
-      };
-    }
-  }
-  c.fluids = options_.fluids;
-  c.time_step = options_.time_step;
-  c.pressure_solver = options_.pressure_solver;
-  c.pressure_tolerance = options_.pressure_tolerance;
-  c.face_weight = options_.face_weight;
-  c.air.model = options_.air;
-  c.frame_origin = Eigen::Vector3d(0.0, 0.0, options_.design_draft);
-  c.frame_motion = [this](double t) { return frame_motion(t); };
-  c.initial_water = [](const Eigen::Vector3d&) { return 0.0; };  // set exactly below
-  c.initial_subsamples = 1;
-  solver_ = std::make_unique<ns::Solver>(std::move(c));
+  make_solver();
   ns::FlowFields fields = solver_->fields();
   const double sea_level = frame.level_of_height(0.0);  // the calm sea at the initial pose
-  compartment_cells_.assign(static_cast<std::size_t>(g.cell_count()), 0);
   for (int cell = 0; cell < g.cell_count(); ++cell) {
     const int comp = domain_.cell_compartment[static_cast<std::size_t>(cell)];
     if (comp == NsDomain::kSolid) continue;
     const auto ijk = g.cell_ijk(cell);
     const double lv = comp == NsDomain::kSea ? sea_level : level[static_cast<std::size_t>(comp)];
     fields.alpha[cell] = fraction_below(g, ijk[0], ijk[1], ijk[2], up, lv);
-    compartment_cells_[static_cast<std::size_t>(cell)] = comp >= 0 ? 1 : 0;
   }
   solver_->restore(fields, t0, 0);
   solver_->initialise_pressure();
@@ -208,6 +221,70 @@ void CfdFloodwater::advance(double t0, const ShipKinematics& k0, double t1,
   for (std::size_t o = 0; o < opening_flow_.size(); ++o) {
     opening_volume_[o] += 0.5 * (flow_before[o] + opening_flow_[o]) * (t1 - t0);
   }
+}
+
+namespace {
+
+constexpr char kStateTag[8] = {'S', 'F', 'C', 'F', 'D', 'W', '0', '1'};
+
+void put_doubles(std::ostream& out, const double* v, std::size_t n) {
+  out.write(reinterpret_cast<const char*>(v), static_cast<std::streamsize>(n * sizeof(double)));
+}
+
+void put_kinematics(std::ostream& out, const ShipKinematics& k) {
+  for (const auto* v : {&k.x, &k.v, &k.a}) put_doubles(out, v->data(), seakeeping::kDofs);
+}
+
+}  // namespace
+
+// Layout: a tag, the coupling step's ends (t0, t1 and the motions there), the water passed
+// through each opening so far, the NS solver's state (ns/checkpoint.hpp) and its last step.
+// Raw doubles: a restored model continues bit for bit.
+void CfdFloodwater::save_state(std::ostream& out) const {
+  out.write(kStateTag, sizeof kStateTag);
+  put_doubles(out, &t0_, 1);
+  put_doubles(out, &t1_, 1);
+  put_kinematics(out, k0_);
+  put_kinematics(out, k1_);
+  const auto openings = static_cast<std::int64_t>(opening_volume_.size());
+  out.write(reinterpret_cast<const char*>(&openings), sizeof openings);
+  put_doubles(out, opening_volume_.data(), opening_volume_.size());
+  ns::SolverState state(domain_.grid);
+  state.time = solver_->time();
+  state.step_count = solver_->step_count();
+  state.fields = solver_->fields();
+  ns::write_solver_state(out, domain_.grid, state);
+  const double last = solver_->last_step();
+  put_doubles(out, &last, 1);
+}
+
+void CfdFloodwater::restore_state(std::istream& in) {
+  auto get = [&](double* v, std::size_t n) {
+    in.read(reinterpret_cast<char*>(v), static_cast<std::streamsize>(n * sizeof(double)));
+    if (!in) throw std::runtime_error("the CFD state of the checkpoint is truncated");
+  };
+  char tag[8];
+  in.read(tag, sizeof tag);
+  if (!in || std::memcmp(tag, kStateTag, sizeof kStateTag) != 0) {
+    throw std::runtime_error("the checkpoint holds no CFD floodwater state (version 01)");
+  }
+  get(&t0_, 1);
+  get(&t1_, 1);
+  for (auto* k : {&k0_, &k1_})
+    for (auto* v : {&k->x, &k->v, &k->a}) get(v->data(), seakeeping::kDofs);
+  std::int64_t openings = 0;
+  in.read(reinterpret_cast<char*>(&openings), sizeof openings);
+  if (!in || openings != static_cast<std::int64_t>(opening_volume_.size())) {
+    throw std::runtime_error("the checkpoint's CFD state has " + std::to_string(openings) +
+                             " openings, this case " + std::to_string(opening_volume_.size()));
+  }
+  get(opening_volume_.data(), opening_volume_.size());
+  make_solver();  // (before the fields: restoring evaluates the frame's motion at t1)
+  const ns::SolverState state = ns::read_solver_state(in, domain_.grid, "the CFD state");
+  double last = 0.0;
+  get(&last, 1);
+  solver_->restore(state.fields, state.time, state.step_count, last);
+  update_load();
 }
 
 std::vector<CfdFloodwater::WaterOfCompartment> CfdFloodwater::water() const {

@@ -102,6 +102,9 @@ class CfdFloodwater final : public FloodwaterModel {
   FloodwaterLoads loads(double t, const seakeeping::Vector5d& x, const seakeeping::Vector5d& v,
                         Eigen::Ref<const Eigen::VectorXd> s,
                         Eigen::Ref<Eigen::VectorXd> sdot) override;
+  // The coupling step's ends, the openings' water so far and the NS solver's state.
+  void save_state(std::ostream& out) const override;
+  void restore_state(std::istream& in) override;
   // flooding.csv columns (flooding_columns of quasi_static_flooding.hpp): per compartment
   // volume, mass, level (of the flat surface holding that volume, as the quasi-static
   // model reports it), centroid; per opening its volume flow (positive into the first-named space)
@@ -124,6 +127,7 @@ class CfdFloodwater final : public FloodwaterModel {
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // baseline coordinates
   };
   std::vector<WaterOfCompartment> water() const;
+  void make_solver();
   void update_load();
   ShipKinematics kinematics_at(double t) const;  // linear in the coupling step
   ns::FrameMotion frame_motion(double t) const;

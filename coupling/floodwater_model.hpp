@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,15 @@ class FloodwaterModel {
   virtual FloodwaterLoads loads(double t, const seakeeping::Vector5d& x,
                                 const seakeeping::Vector5d& v, Eigen::Ref<const Eigen::VectorXd> s,
                                 Eigen::Ref<Eigen::VectorXd> sdot) = 0;
+
+  // The state of a model with a solver of its own (CFD) at the end of a coupling step, to
+  // continue a run from (CouplingCheckpoint of ship_motion.hpp): save_state() after an
+  // advance(); restore_state() on a model just built from the same case, instead of
+  // start(), continues exactly (bit for bit) as the saved model would have. A model whose
+  // state is all in the ODE state writes nothing. Throws std::runtime_error when the
+  // saved state does not fit this model (another grid, another domain).
+  virtual void save_state(std::ostream& /*out*/) const {}
+  virtual void restore_state(std::istream& /*in*/) {}
 
   // A line on what the model is (e.g. the CFD grid), for the run's log; empty: nothing.
   virtual std::string describe() const { return {}; }

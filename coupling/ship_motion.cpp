@@ -470,7 +470,8 @@ ShipMotionResult ShipMotion::run(const ShipMotionInitial& initial, double t_end,
 }
 
 ShipMotionResult ShipMotion::run(const ShipMotionInitial& initial, double t_end, double dt,
-                                 const std::function<void(const ShipMotionSample&)>& observer) {
+                                 const std::function<void(const ShipMotionSample&)>& observer,
+                                 const CouplingCheckpoint* checkpoint) {
   if (!(dt > 0.0) || !(t_end >= 0.0)) {
     throw std::invalid_argument("ShipMotion::run: need dt > 0 and t_end >= 0");
   }
@@ -504,13 +505,25 @@ ShipMotionResult ShipMotion::run(const ShipMotionInitial& initial, double t_end,
                  Eigen::Ref<const Eigen::VectorXd> fy, Eigen::Ref<const Eigen::VectorXd> inc,
                  Eigen::Ref<Eigen::MatrixXd> j) { jacobian(t, y, fy, inc, j); };
   }
+  const bool coupled = floodwater_.coupling_step() > 0.0;
+  if (checkpoint != nullptr && !coupled) {
+    throw std::invalid_argument("ShipMotion::run: checkpoints are for coupled runs (CFD)");
+  }
+  const CouplingState* resume = checkpoint != nullptr ? checkpoint->resume : nullptr;
+  if (resume != nullptr && resume->y.size() != y0.size()) {
+    throw std::runtime_error("the checkpoint's ODE state has " + std::to_string(resume->y.size()) +
+                             " entries, this case's " + std::to_string(y0.size()) +
+                             ": not a checkpoint of this case");
+  }
+  const double t_start =
+      resume != nullptr ? static_cast<double>(resume->step) * floodwater_.coupling_step() : 0.0;
   CvodeIntegrator ode([this](double t, Eigen::Ref<const Eigen::VectorXd> y,
                              Eigen::Ref<Eigen::VectorXd> ydot) { rhs(t, y, ydot); },
-                      0.0, y0, ode_options, std::move(jac));
+                      t_start, resume != nullptr ? resume->y : y0, ode_options, std::move(jac));
   const auto n = static_cast<std::size_t>(std::floor(t_end / dt + 1e-9));
   Eigen::VectorXd ydot(y0.size());
   ShipMotionSample sample;
-  if (floodwater_.coupling_step() > 0.0) return run_coupled(ode, y0, n, dt, observer);
+  if (coupled) return run_coupled(ode, y0, n, dt, observer, checkpoint);
   for (std::size_t k = 0; k <= n; ++k) {
     const double t = static_cast<double>(k) * dt;
     const Eigen::VectorXd y = k == 0 ? y0 : ode.advance_to(t);
@@ -533,7 +546,8 @@ ShipMotionResult ShipMotion::run(const ShipMotionInitial& initial, double t_end,
 // restart of the ODE solver, whose history must not reach across the load's jump.
 ShipMotionResult ShipMotion::run_coupled(
     CvodeIntegrator& ode, const Eigen::VectorXd& y0, std::size_t samples, double dt,
-    const std::function<void(const ShipMotionSample&)>& observer) {
+    const std::function<void(const ShipMotionSample&)>& observer,
+    const CouplingCheckpoint* checkpoint) {
   const double h = floodwater_.coupling_step();
   const double ratio = dt / h;
   const auto per_sample = static_cast<std::size_t>(std::lround(ratio));
@@ -554,14 +568,22 @@ ShipMotionResult ShipMotion::run_coupled(
   Eigen::VectorXd ydot(y0.size());
   ShipMotionSample sample;
   ShipKinematics previous;
-  previous.x = y0.head<kDofs>();
-  previous.v = y0.segment<kDofs>(kDofs);
-  floodwater_.start(0.0, previous);
-  rhs(0.0, y0, ydot, &sample);
-  observer(sample);
-  previous.a = sample.a;
+  const CouplingState* resume = checkpoint != nullptr ? checkpoint->resume : nullptr;
+  std::size_t first = 1;
+  if (resume != nullptr) {
+    // (the model's state is restored; the sample at this time was delivered before)
+    previous = resume->previous;
+    first = resume->step + 1;
+  } else {
+    previous.x = y0.head<kDofs>();
+    previous.v = y0.segment<kDofs>(kDofs);
+    floodwater_.start(0.0, previous);
+    rhs(0.0, y0, ydot, &sample);
+    observer(sample);
+    previous.a = sample.a;
+  }
   const std::size_t steps = samples * per_sample;
-  for (std::size_t m = 1; m <= steps; ++m) {
+  for (std::size_t m = first; m <= steps; ++m) {
     const double t0 = static_cast<double>(m - 1) * h;
     const double t1 = static_cast<double>(m) * h;
     const Eigen::VectorXd y = ode.advance_to_boundary(t1);
@@ -575,6 +597,11 @@ ShipMotionResult ShipMotion::run_coupled(
       observer(sample);
     }
     previous = current;
+    if (checkpoint != nullptr && checkpoint->write &&
+        (m == steps ||
+         (checkpoint->every > 0 && m % per_sample == 0 && m % checkpoint->every == 0))) {
+      checkpoint->write(CouplingState{m, y, previous});
+    }
   }
   add_counters();
   return out;

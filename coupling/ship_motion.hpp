@@ -168,6 +168,25 @@ struct ShipMotionResult {
   long convergence_failures = 0;
 };
 
+// Checkpoints of a coupled run (a floodwater model with a solver of its own, CFD): at the
+// end of a coupling step the ODE solver restarts anyway (run_coupled), so the ODE state,
+// the last motion and the model's own state (FloodwaterModel::save_state) are all that a
+// run needs to continue exactly as it would have.
+struct CouplingState {
+  std::size_t step = 0;     // coupling steps done: the time is step * coupling_step
+  Eigen::VectorXd y;        // the ODE state (motions, radiation states, the model's states)
+  ShipKinematics previous;  // the motion at that time (what the next advance starts from)
+};
+struct CouplingCheckpoint {
+  // Called after every `every` coupling steps that end on an output sample (the sample
+  // has been delivered) and after the last step; 0: only after the last.
+  std::size_t every = 0;
+  std::function<void(const CouplingState&)> write;
+  // Continue from this state (the model's own state restored already) instead of t = 0:
+  // no start(), and no sample at the state's time (it was delivered before).
+  const CouplingState* resume = nullptr;
+};
+
 class ShipMotion {
  public:
   // The hull, database and floodwater model must outlive the ShipMotion. Throws
@@ -180,13 +199,14 @@ class ShipMotion {
   ShipMotion(const ShipMotion&) = delete;
   ShipMotion& operator=(const ShipMotion&) = delete;
 
-  // Integrates from t = 0 to t_end and samples every dt.
+  // Integrates from t = 0 (or the checkpoint's time) to t_end and samples every dt.
   ShipMotionResult run(const ShipMotionInitial& initial, double t_end, double dt);
   // The same, handing each sample to `observer` as it is reached (a run that stops on an
   // error has delivered every sample before it); returns the solver statistics in
   // ShipMotionResult with empty time series.
   ShipMotionResult run(const ShipMotionInitial& initial, double t_end, double dt,
-                       const std::function<void(const ShipMotionSample&)>& observer);
+                       const std::function<void(const ShipMotionSample&)>& observer,
+                       const CouplingCheckpoint* checkpoint = nullptr);
 
   // Right-hand side pieces, public for checks: the generalised force at (t, x, x') with the
   // radiation memory force mu given.
@@ -252,7 +272,8 @@ class ShipMotion {
   double ramp(double t) const;
   ShipMotionResult run_coupled(CvodeIntegrator& ode, const Eigen::VectorXd& y0, std::size_t samples,
                                double dt,
-                               const std::function<void(const ShipMotionSample&)>& observer);
+                               const std::function<void(const ShipMotionSample&)>& observer,
+                               const CouplingCheckpoint* checkpoint);
 
   const seakeeping::Hull& hull_;
   seakeeping::IncidentWave wave_;

@@ -483,7 +483,8 @@ ShipSimulation::ShipSimulation(const ShipSetup& setup, const seakeeping::Inciden
 
 ShipSimulation::~ShipSimulation() = default;
 
-ShipMotionResult ShipSimulation::run(const std::function<void(const ShipMotionSample&)>& observer) {
+ShipMotionResult ShipSimulation::run(const std::function<void(const ShipMotionSample&)>& observer,
+                                     const CouplingCheckpoint* checkpoint) {
   const auto& eq = setup_.equilibrium;
   return motion_->run(
       initial_, setup_.scenario.end_time, setup_.scenario.output_every,
@@ -518,7 +519,8 @@ ShipMotionResult ShipSimulation::run(const std::function<void(const ShipMotionSa
             << " deg): draft change " << dd << " m, heel change " << dh / kDeg << " deg";
           throw std::runtime_error(m.str());
         }
-      });
+      },
+      checkpoint);
 }
 
 }  // namespace seaflood::coupling

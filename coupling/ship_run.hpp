@@ -62,7 +62,10 @@ class ShipSimulation {
   ShipSimulation(const ShipSetup& setup, const seakeeping::IncidentWave& wave,
                  SimulationLimits limits = {});
   ~ShipSimulation();
-  ShipMotionResult run(const std::function<void(const ShipMotionSample&)>& observer);
+  // checkpoint: for a coupled (CFD) run, ShipMotion::run's; restore the model's state
+  // (floodwater().restore_state) before a resume.
+  ShipMotionResult run(const std::function<void(const ShipMotionSample&)>& observer,
+                       const CouplingCheckpoint* checkpoint = nullptr);
   FloodwaterModel& floodwater() { return *floodwater_; }
   const ShipMotion& motion() const { return *motion_; }
   const ShipMotionInitial& initial() const { return initial_; }

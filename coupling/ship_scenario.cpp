@@ -236,6 +236,11 @@ ShipScenario read_ship_scenario(const std::filesystem::path& file,
   if (s.vtk_every > 0.0 && s.floodwater != "cfd") {
     t.fail("vtk_every", "snapshots are of the cfd floodwater model's fields");
   }
+  s.checkpoint_every = t.number_or("checkpoint_every", s.checkpoint_every);
+  if (s.checkpoint_every < 0.0) t.fail("checkpoint_every", "an interval is >= 0 s (0: at the end)");
+  if (t.has("checkpoint_every") && s.floodwater != "cfd") {
+    t.fail("checkpoint_every", "checkpoints are of runs with the cfd floodwater model");
+  }
   if (s.floodwater == "cfd") {
     const double ratio = s.output_every / s.coupling_step;
     if (std::abs(ratio - std::round(ratio)) > 1e-6 * ratio || ratio < 0.5) {
@@ -357,7 +362,8 @@ std::string resolved_toml(const ShipScenario& s) {
     << "   # m, rad, m/s, rad/s, radiation states, m^3\n";
   if (s.floodwater == "cfd") {
     o << "coupling_step = " << s.coupling_step << "   # s\nvtk_every = " << s.vtk_every
-      << "   # s, CFD snapshots (0: none)\n";
+      << "   # s, CFD snapshots (0: none)\ncheckpoint_every = " << s.checkpoint_every
+      << "   # s, checkpoint.bin for --restart (0: at the end only)\n";
   }
   return o.str();
 }

@@ -78,6 +78,9 @@ struct ShipScenario {
   } cfd;
   double coupling_step = 0.02;  // s, [time] coupling_step (cfd only)
   double vtk_every = 0.0;       // s, [time] vtk_every: CFD snapshots for ParaView (0: none)
+  // s, [time] checkpoint_every (cfd only): checkpoint.bin, from which `seaflood run
+  // --restart` continues (also written at the end; 0: only there).
+  double checkpoint_every = 10.0;
   // Waves.
   ShipWaveSpec waves;
   // DOFs and start: free DOFs; initial displacement (NaN entries: the equilibrium's).

@@ -28,24 +28,31 @@ void put_array(std::ostream& out, const Eigen::VectorXd& v) {
 
 }  // namespace
 
+void write_solver_state(std::ostream& out, const RectilinearGrid& grid, const SolverState& state) {
+  out.write(kMagic, sizeof kMagic);
+  for (int axis = 0; axis < 3; ++axis) put(out, static_cast<std::int32_t>(grid.cells(axis)));
+  put(out, state.time);
+  put(out, static_cast<std::int64_t>(state.step_count));
+  put_array(out, state.fields.alpha);
+  put_array(out, state.fields.pressure);
+  for (int axis = 0; axis < 3; ++axis) put_array(out, state.fields.velocity[axis]);
+  out.write(kEnd, sizeof kEnd);
+}
+
 void write_checkpoint(const std::filesystem::path& path, const RectilinearGrid& grid,
                       const SolverState& state) {
-  core::write_file_atomically(path, [&](std::ostream& out) {
-    out.write(kMagic, sizeof kMagic);
-    for (int axis = 0; axis < 3; ++axis) put(out, static_cast<std::int32_t>(grid.cells(axis)));
-    put(out, state.time);
-    put(out, static_cast<std::int64_t>(state.step_count));
-    put_array(out, state.fields.alpha);
-    put_array(out, state.fields.pressure);
-    for (int axis = 0; axis < 3; ++axis) put_array(out, state.fields.velocity[axis]);
-    out.write(kEnd, sizeof kEnd);
-  });
+  core::write_file_atomically(path,
+                              [&](std::ostream& out) { write_solver_state(out, grid, state); });
 }
 
 SolverState read_checkpoint(const std::filesystem::path& path, const RectilinearGrid& grid) {
   std::ifstream in(path, std::ios::binary);
-  const std::string name = path.string();
-  if (!in) throw std::runtime_error("checkpoint " + name + ": cannot open");
+  if (!in) throw std::runtime_error("checkpoint " + path.string() + ": cannot open");
+  return read_solver_state(in, grid, path.string());
+}
+
+SolverState read_solver_state(std::istream& in, const RectilinearGrid& grid,
+                              const std::string& name) {
   auto get = [&](auto& v) {
     in.read(reinterpret_cast<char*>(&v), sizeof v);
     if (!in) throw std::runtime_error("checkpoint " + name + ": truncated");

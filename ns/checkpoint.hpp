@@ -3,6 +3,8 @@
 #pragma once
 
 #include <filesystem>
+#include <iosfwd>
+#include <string>
 
 #include "ns/flow_fields.hpp"
 #include "ns/grid.hpp"
@@ -25,5 +27,11 @@ void write_checkpoint(const std::filesystem::path& path, const RectilinearGrid& 
 // Throws std::runtime_error naming the file when it is missing, truncated, of another
 // format or written for a grid with other cell counts.
 SolverState read_checkpoint(const std::filesystem::path& path, const RectilinearGrid& grid);
+
+// The same layout on a stream (a part of a larger checkpoint, e.g. a ship run's with CFD);
+// `name` names the source in the errors.
+void write_solver_state(std::ostream& out, const RectilinearGrid& grid, const SolverState& state);
+SolverState read_solver_state(std::istream& in, const RectilinearGrid& grid,
+                              const std::string& name);
 
 }  // namespace seaflood::ns

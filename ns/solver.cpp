@@ -235,7 +235,7 @@ void Solver::initialise_pressure() {
   projection_.project(mixture_, 1.0, predicted_, fields_.pressure, &open_values_);
 }
 
-void Solver::restore(const FlowFields& fields, double time, long step_count) {
+void Solver::restore(const FlowFields& fields, double time, long step_count, double last_step) {
   if (fields.alpha.size() != fields_.alpha.size() ||
       fields.pressure.size() != fields_.pressure.size() ||
       fields.velocity[0].size() != fields_.velocity[0].size() ||
@@ -246,6 +246,7 @@ void Solver::restore(const FlowFields& fields, double time, long step_count) {
   fields_ = fields;
   time_ = time;
   step_count_ = step_count;
+  last_step_ = last_step;
   open_values_ = open_boundary_values();
   mixture_.update(case_.grid, faces_, case_.fluids, fields_.alpha, &open_values_, level_gravity());
 }

@@ -52,8 +52,8 @@ class Solver {
   FlowFields& fields() { return fields_; }
   // Continues from a saved state (a checkpoint): fields, time and step count; the mixture
   // properties are recomputed from alpha, so the next step is the one an unbroken run
-  // would take.
-  void restore(const FlowFields& fields, double time, long step_count);
+  // would take. last_step: what last_step() then says (the step that ended at `time`).
+  void restore(const FlowFields& fields, double time, long step_count, double last_step = 0.0);
   // Solves one projection without advancing: p from div((1/rho_f) grad p) = div(a), a the
   // external acceleration of Eq. (E.4) at time() on the faces, with the open-boundary
   // values; the velocity is left as it is. In a fluid at rest this is the hydrostatic

@@ -18,6 +18,7 @@
 #include "ns/vtk_writer.hpp"
 #include "tools/cli_args.hpp"
 #include "tools/commands.hpp"
+#include "tools/csv_rows.hpp"
 #include "tools/vtk_snapshot.hpp"
 
 namespace seaflood::cli {
@@ -46,6 +47,8 @@ const char* kUsage =
     "  fields.pvd      cfd only, with time.vtk_every > 0: ParaView series of vtk/*.vtr (alpha,\n"
     "                  p in Pa, velocity in m/s relative to the ship; ship axes, m)\n"
     "  stopped.vtr     cfd only, when the run stops on a fault: the CFD's fields there\n"
+    "  checkpoint.bin  cfd only: the last checkpoint (every time.checkpoint_every s, default\n"
+    "                  10, and at the end), for --restart\n"
     "\n"
     "Kind \"tank\": the two-phase VOF Navier-Stokes solver in a fixed or prescribed-moving tank.\n"
     "Writes into DIR:\n"
@@ -56,8 +59,9 @@ const char* kUsage =
     "  checkpoint.bin  the last checkpoint (every output.checkpoint_every s and at the end)\n"
     "\n"
     "  --set key=value  override a case entry, e.g. --set time.end=0.5 (repeatable)\n"
-    "  --restart        continue the run in DIR from its checkpoint; the result is the same as\n"
-    "                   an uninterrupted run\n"
+    "  --restart        continue the run in DIR from its checkpoint (tank runs, ship runs with\n"
+    "                   the cfd floodwater); the result is the same as an uninterrupted run;\n"
+    "                   --set time.end=... runs a finished run further\n"
     "A run that diverges stops with the reason and keeps its last checkpoint (exit status 1).\n";
 
 std::string csv_row(double t, const std::vector<double>& values) {
@@ -66,27 +70,6 @@ std::string csv_row(double t, const std::vector<double>& values) {
   for (double v : values) s << "," << v;
   s << "\n";
   return s.str();
-}
-
-// Keeps the header and the rows with t <= time (a restarted run writes the rest again);
-// a last line cut short by a crash is dropped too.
-void truncate_monitors(const fs::path& file, double time) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error(file.string() + ": missing; cannot restart");
-  std::string line, kept;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (in.eof() && !line.empty()) break;  // no newline: a partial last row
-    if (header) {
-      kept += line + "\n";
-      header = false;
-      continue;
-    }
-    const double t = std::stod(line.substr(0, line.find(',')));
-    if (t <= time + 1e-12) kept += line + "\n";
-  }
-  in.close();
-  core::write_text_atomically(file, kept);
 }
 
 int run_tank(const fs::path& case_file, const fs::path& out, const std::vector<std::string>& sets,
@@ -107,7 +90,7 @@ int run_tank(const fs::path& case_file, const fs::path& out, const std::vector<s
   if (restart) {
     const auto state = ns::read_checkpoint(checkpoint_file, solver.grid());
     solver.restore(state.fields, state.time, state.step_count);
-    truncate_monitors(monitors_file, solver.time());
+    keep_rows_up_to(monitors_file, solver.time());
     series =
         std::make_unique<ns::PvdSeries>(ns::PvdSeries::reopen(out / "fields.pvd", solver.time()));
     std::cerr << "seaflood run: restarting " << scenario.title << " at t = " << solver.time()

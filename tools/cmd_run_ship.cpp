@@ -3,12 +3,18 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <numbers>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
 
 #include "core/atomic_file.hpp"
 #include "core/input_error.hpp"
@@ -17,12 +23,81 @@
 #include "coupling/ship_scenario.hpp"
 #include "tools/cli_args.hpp"
 #include "tools/commands.hpp"
+#include "tools/csv_rows.hpp"
 #include "tools/ship_outputs.hpp"
 #include "tools/vtk_snapshot.hpp"
 
 namespace seaflood::cli {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// checkpoint.bin of a ship run with the cfd floodwater: "SFSHIP01", the coupling steps done,
+// the ODE state, the motion at that time, the model's own state
+// (FloodwaterModel::save_state), "ENDSHIP.". Raw doubles: a restart continues bit for bit.
+constexpr char kShipMagic[8] = {'S', 'F', 'S', 'H', 'I', 'P', '0', '1'};
+constexpr char kShipEnd[8] = {'E', 'N', 'D', 'S', 'H', 'I', 'P', '.'};
+
+void write_ship_checkpoint(const fs::path& path, const coupling::CouplingState& state,
+                           const coupling::FloodwaterModel& model) {
+  core::write_file_atomically(path, [&](std::ostream& out) {
+    auto put = [&](const double* v, std::size_t n) {
+      out.write(reinterpret_cast<const char*>(v), static_cast<std::streamsize>(n * sizeof(double)));
+    };
+    out.write(kShipMagic, sizeof kShipMagic);
+    const auto step = static_cast<std::int64_t>(state.step);
+    const auto n = static_cast<std::int64_t>(state.y.size());
+    out.write(reinterpret_cast<const char*>(&step), sizeof step);
+    out.write(reinterpret_cast<const char*>(&n), sizeof n);
+    put(state.y.data(), static_cast<std::size_t>(n));
+    for (const auto* v : {&state.previous.x, &state.previous.v, &state.previous.a}) {
+      put(v->data(), seakeeping::kDofs);
+    }
+    model.save_state(out);
+    out.write(kShipEnd, sizeof kShipEnd);
+  });
+}
+
+// Reads the run's state and restores the model's; throws std::runtime_error naming the file.
+coupling::CouplingState read_ship_checkpoint(const fs::path& path,
+                                             coupling::FloodwaterModel& model) {
+  const std::string name = "checkpoint " + path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(name + ": cannot open");
+  auto get = [&](void* v, std::size_t bytes) {
+    in.read(static_cast<char*>(v), static_cast<std::streamsize>(bytes));
+    if (!in) throw std::runtime_error(name + ": truncated");
+  };
+  char tag[8];
+  get(tag, sizeof tag);
+  if (std::memcmp(tag, kShipMagic, sizeof tag) != 0) {
+    throw std::runtime_error(name + ": not a checkpoint of a ship run (version 01)");
+  }
+  std::int64_t step = 0, n = 0;
+  get(&step, sizeof step);
+  get(&n, sizeof n);
+  if (step < 0 || n < 0 || n > 100000000) throw std::runtime_error(name + ": corrupt header");
+  coupling::CouplingState state;
+  state.step = static_cast<std::size_t>(step);
+  state.y.resize(n);
+  get(state.y.data(), static_cast<std::size_t>(n) * sizeof(double));
+  for (auto* v : {&state.previous.x, &state.previous.v, &state.previous.a}) {
+    get(v->data(), seakeeping::kDofs * sizeof(double));
+  }
+  try {
+    model.restore_state(in);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(name + ": " + e.what() + " (was it written for this case?)");
+  }
+  get(tag, sizeof tag);
+  if (std::memcmp(tag, kShipEnd, sizeof tag) != 0) {
+    throw std::runtime_error(name + ": truncated (no end tag)");
+  }
+  return state;
+}
+
+}  // namespace
 
 // The wave and the run set up from a case, with the case's errors as InputErrors.
 std::unique_ptr<coupling::ShipSimulation> make_simulation(const coupling::ShipSetup& setup,
@@ -37,13 +112,23 @@ std::unique_ptr<coupling::ShipSimulation> make_simulation(const coupling::ShipSe
 int run_ship(const fs::path& case_file, const fs::path& out, const std::vector<std::string>& sets,
              bool restart) {
   const auto scenario = coupling::read_ship_scenario(case_file, sets);
-  if (restart) {
+  const bool cfd_case = scenario.floodwater == "cfd";
+  if (restart && !cfd_case) {
     throw UsageError(
-        "--restart continues tank runs; a ship run takes seconds: run it again "
-        "into a new --out (seaflood rao resumes sweeps by frequency)");
+        "--restart continues tank runs and ship runs with the cfd floodwater model; a ship run "
+        "with the " +
+        scenario.floodwater +
+        " model takes seconds: run it again into a new --out (seaflood rao resumes sweeps by "
+        "frequency)");
   }
-  if (fs::exists(out / "motions.csv")) {
-    throw UsageError(out.string() + " already holds a run (motions.csv): choose another --out");
+  const fs::path checkpoint_file = out / "checkpoint.bin";
+  if (!restart && fs::exists(out / "motions.csv")) {
+    throw UsageError(out.string() + " already holds a run (motions.csv): " +
+                     (cfd_case ? "use --restart to continue it, or " : "") +
+                     "choose another --out");
+  }
+  if (restart && !fs::exists(checkpoint_file)) {
+    throw UsageError(out.string() + " holds no checkpoint.bin to restart from");
   }
   std::ostringstream log;
   auto say = [&](const std::string& s) {
@@ -54,9 +139,27 @@ int run_ship(const fs::path& case_file, const fs::path& out, const std::vector<s
   const auto wave = coupling::case_wave(scenario, setup.hull.gravity);
   auto sim = make_simulation(setup, wave);
   if (const auto line = sim->floodwater().describe(); !line.empty()) say(line);
+  std::optional<coupling::CouplingState> resume;
+  double t_start = 0.0;
+  if (restart) {
+    resume = read_ship_checkpoint(checkpoint_file, sim->floodwater());
+    t_start = static_cast<double>(resume->step) * scenario.coupling_step;
+    if (t_start >= scenario.end_time - 1e-9) {
+      throw UsageError(out.string() + ": its checkpoint is at t = " + std::to_string(t_start) +
+                       " s, not before time.end = " + std::to_string(scenario.end_time) +
+                       " s: nothing to continue (--set time.end=... runs it further)");
+    }
+    // The rows to the checkpoint's sample (written with 9 digits: half an output interval
+    // of margin), which the continued run does not write again.
+    const double keep_to = t_start + 0.5 * scenario.output_every;
+    keep_rows_up_to(out / "motions.csv", keep_to);
+    keep_rows_up_to(out / "loads.csv", keep_to);
+    if (fs::exists(out / "flooding.csv")) keep_rows_up_to(out / "flooding.csv", keep_to);
+    say("restarting at t = " + std::to_string(t_start) + " s from " + checkpoint_file.string());
+  }
   fs::create_directories(out);
   core::write_text_atomically(out / "resolved.toml", coupling::resolved_toml(scenario));
-  ShipOutputs outputs(out, sim->floodwater().output_columns());
+  ShipOutputs outputs(out, sim->floodwater().output_columns(), restart);
   // CFD snapshots (alpha, pressure, velocity in the ship-fixed frame) every vtk_every s.
   const auto* cfd = dynamic_cast<const coupling::CfdFloodwater*>(&sim->floodwater());
   std::unique_ptr<ns::PvdSeries> series;
@@ -64,7 +167,26 @@ int run_ship(const fs::path& case_file, const fs::path& out, const std::vector<s
   double t_vtk = 0.0;
   if (cfd != nullptr && scenario.vtk_every > 0.0) {
     fs::create_directories(out / "vtk");
-    series = std::make_unique<ns::PvdSeries>(out / "fields.pvd");
+    if (restart && fs::exists(out / "fields.pvd")) {
+      series = std::make_unique<ns::PvdSeries>(ns::PvdSeries::reopen(out / "fields.pvd", t_start));
+      vtk_index = static_cast<int>(series->entries().size());
+      t_vtk = (std::floor(t_start / scenario.vtk_every + 1e-9) + 1.0) * scenario.vtk_every;
+    } else {
+      series = std::make_unique<ns::PvdSeries>(out / "fields.pvd");
+    }
+  }
+  // Checkpoints of a CFD run: every checkpoint_every s (in whole output samples) and at
+  // the end; the last one stays when the run stops.
+  double last_checkpoint = restart ? t_start : -1.0;
+  coupling::CouplingCheckpoint checkpoint;
+  if (cfd_case) {
+    checkpoint.every =
+        static_cast<std::size_t>(std::lround(scenario.checkpoint_every / scenario.coupling_step));
+    checkpoint.write = [&](const coupling::CouplingState& state) {
+      write_ship_checkpoint(checkpoint_file, state, sim->floodwater());
+      last_checkpoint = static_cast<double>(state.step) * scenario.coupling_step;
+    };
+    if (resume) checkpoint.resume = &*resume;
   }
 
   const auto wall0 = std::chrono::steady_clock::now();
@@ -74,27 +196,31 @@ int run_ship(const fs::path& case_file, const fs::path& out, const std::vector<s
   double ramp_t = scenario.waves.ramp;
   coupling::ShipMotionResult stats;
   try {
-    stats = sim->run([&](const coupling::ShipMotionSample& s) {
-      double r = 1.0;
-      if (ramp_t > 0 && s.t < ramp_t) r = 0.5 * (1.0 - std::cos(std::numbers::pi * s.t / ramp_t));
-      outputs.write(s, r * wave.elevation(0.0, 0.0, s.t));  // at O's mean position
-      if (series && s.t >= t_vtk - 1e-9) {
-        write_snapshot(out, cfd->solver(), *series, vtk_index++);
-        t_vtk += scenario.vtk_every;
-      }
-      const auto now = std::chrono::steady_clock::now();
-      if (std::chrono::duration<double>(now - last).count() > (terminal ? 0.5 : 10.0)) {
-        last = now;
-        const double wall = std::chrono::duration<double>(now - wall0).count();
-        char line[160];
-        std::snprintf(line, sizeof line,
-                      "t = %.1f of %.1f s, roll %.2f deg, wall %.1f s, ETA %.0f s", s.t, end,
-                      s.x(seakeeping::Roll) * 180 / std::numbers::pi, wall,
-                      wall / std::max(s.t, 1e-9) * (end - s.t));
-        std::cerr << (terminal ? "\r" : "") << "seaflood run: " << line << (terminal ? "   " : "\n")
-                  << std::flush;
-      }
-    });
+    stats = sim->run(
+        [&](const coupling::ShipMotionSample& s) {
+          double r = 1.0;
+          if (ramp_t > 0 && s.t < ramp_t) {
+            r = 0.5 * (1.0 - std::cos(std::numbers::pi * s.t / ramp_t));
+          }
+          outputs.write(s, r * wave.elevation(0.0, 0.0, s.t));  // at O's mean position
+          if (series && s.t >= t_vtk - 1e-9) {
+            write_snapshot(out, cfd->solver(), *series, vtk_index++);
+            t_vtk += scenario.vtk_every;
+          }
+          const auto now = std::chrono::steady_clock::now();
+          if (std::chrono::duration<double>(now - last).count() > (terminal ? 0.5 : 10.0)) {
+            last = now;
+            const double wall = std::chrono::duration<double>(now - wall0).count();
+            char line[160];
+            std::snprintf(line, sizeof line,
+                          "t = %.1f of %.1f s, roll %.2f deg, wall %.1f s, ETA %.0f s", s.t, end,
+                          s.x(seakeeping::Roll) * 180 / std::numbers::pi, wall,
+                          wall / std::max(s.t - t_start, 1e-9) * (end - s.t));
+            std::cerr << (terminal ? "\r" : "") << "seaflood run: " << line
+                      << (terminal ? "   " : "\n") << std::flush;
+          }
+        },
+        cfd_case ? &checkpoint : nullptr);
   } catch (const std::runtime_error& e) {
     std::cerr << (terminal ? "\n" : "") << "seaflood run: stopped: " << e.what() << "\n"
               << "seaflood run: the rows before the stop are kept in " << out.string() << "\n";
@@ -103,6 +229,11 @@ int run_ship(const fs::path& case_file, const fs::path& out, const std::vector<s
       ns::write_vtr(out / "stopped.vtr", snapshot_data(cfd->solver()));
       std::cerr << "seaflood run: the CFD's fields at the stop (t = " << cfd->solver().time()
                 << " s) are in " << (out / "stopped.vtr").string() << "\n";
+      if (last_checkpoint >= 0.0) {
+        std::cerr << "seaflood run: its last checkpoint (t = " << last_checkpoint
+                  << " s) is kept: `seaflood run CASE --out " << out.string()
+                  << " --restart` continues from it (--set changes the numerics)\n";
+      }
     }
     core::write_text_atomically(out / "run.log", log.str() + "stopped: " + e.what() + "\n");
     return 1;
@@ -115,12 +246,20 @@ int run_ship(const fs::path& case_file, const fs::path& out, const std::vector<s
        << " Jacobians, " << stats.error_test_failures << " error-test and "
        << stats.convergence_failures << " convergence failures, " << wall << " s wall";
   say(done.str());
-  core::write_text_atomically(out / "run.log", log.str());
+  const fs::path log_file = out / "run.log";
+  std::string earlier;
+  if (restart && fs::exists(log_file)) {
+    std::ifstream in(log_file);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    earlier = ss.str();
+  }
+  core::write_text_atomically(log_file, earlier + log.str());
   std::cerr << (terminal ? "" : "") << "seaflood run: wrote " << out.string()
             << " (motions.csv, loads.csv"
             << (sim->floodwater().output_columns().empty() ? "" : ", flooding.csv")
-            << (series ? ", fields.pvd with vtk/*.vtr" : "") << "); `seaflood decay "
-            << out.string() << "` analyses a decay\n";
+            << (series ? ", fields.pvd with vtk/*.vtr" : "") << (cfd_case ? ", checkpoint.bin" : "")
+            << "); `seaflood decay " << out.string() << "` analyses a decay\n";
   return 0;
 }
 

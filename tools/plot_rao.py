@@ -42,7 +42,8 @@ def main():
     fig, ax = plt.subplots(figsize=(7, 4.5), dpi=120)
     for path, label in zip(a.csv, labels):
         w, r = read(path, a.dof)
-        ax.plot(w, r, marker="o", markersize=2.5, label=label)
+        # (a sweep of a few frequencies, e.g. a CFD one, shows its points)
+        ax.plot(w, r, marker="o", markersize=2.5 if len(w) > 8 else 6, label=label)
     ax.set_xlabel("wave frequency $\\omega$ (rad/s)")
     ax.set_ylabel(f"{a.dof} RAO ({UNITS[a.dof]} of wave amplitude)")
     ax.set_title(a.title)

@@ -18,10 +18,16 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 }
 
 ShipOutputs::ShipOutputs(const std::filesystem::path& out,
-                         const std::vector<std::string>& flooding_columns) {
-  motions_.open(out / "motions.csv");
-  loads_.open(out / "loads.csv");
+                         const std::vector<std::string>& flooding_columns, bool append) {
+  const auto mode = append ? std::ios::app : std::ios::out;
+  motions_.open(out / "motions.csv", mode);
+  loads_.open(out / "loads.csv", mode);
   if (!motions_ || !loads_) throw std::runtime_error("cannot write into " + out.string());
+  if (append) {
+    if (!flooding_columns.empty()) flooding_.open(out / "flooding.csv", mode);
+    for (auto* f : {&motions_, &loads_, &flooding_}) *f << std::setprecision(9);
+    return;
+  }
   motions_ << "t,sway,heave,roll_deg,pitch_deg,yaw_deg,sway_vel,heave_vel,roll_rate_deg_s,"
               "pitch_rate_deg_s,yaw_rate_deg_s,wave_m\n";
   loads_ << "t";

@@ -15,8 +15,9 @@ namespace seaflood::cli {
 class ShipOutputs {
  public:
   // Creates the files in `out` with their headers; flooding_columns from the floodwater
-  // model (none: no flooding.csv).
-  ShipOutputs(const std::filesystem::path& out, const std::vector<std::string>& flooding_columns);
+  // model (none: no flooding.csv). append: add rows to the files there (a restart).
+  ShipOutputs(const std::filesystem::path& out, const std::vector<std::string>& flooding_columns,
+              bool append = false);
   void write(const coupling::ShipMotionSample& s, double wave_elevation);
 
  private:

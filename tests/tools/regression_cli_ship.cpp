@@ -153,6 +153,39 @@ TEST(CliShip, CfdFloodwaterRunsTheIntactShipWithWater) {
   EXPECT_FALSE(fs::exists(bad / "motions.csv"));
 }
 
+// A CFD ship run checkpoints (time.checkpoint_every, and at its end) and continues from its
+// checkpoint to the same result as an unbroken run, bit for bit: its rows, its snapshots and
+// its last checkpoint. Restarting a run with nothing left, or a quasi-static one, is refused.
+TEST(CliShip, CfdRunRestartedFromItsCheckpointEqualsAnUnbrokenOne) {
+  const auto a = fresh("seaflood-cli-cfd-restart-a"), b = fresh("seaflood-cli-cfd-restart-b");
+  const std::string cfd = kScen + "prr1-like-intact-with-water-rao-cfd.toml" + kSmallDb +
+                          " --set waves.type=none --set initial.roll_deg=-1.4" +
+                          " --set floodwater.cfd.cell_m=1.5 --set floodwater.cfd.max_step_s=0.05" +
+                          " --set time.vtk_every=1 --set time.checkpoint_every=1";
+  ASSERT_EQ(run("run " + cfd + " --set time.end=4 --out " + a.string()).status, 0);
+  ASSERT_EQ(run("run " + cfd + " --set time.end=2 --out " + b.string()).status, 0);
+  auto r = run("run " + cfd + " --set time.end=4 --out " + b.string() + " --restart");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("restarting at t = 2"), std::string::npos) << r.output;
+  for (const char* f : {"motions.csv", "loads.csv", "flooding.csv", "checkpoint.bin",
+                        "fields.pvd", "vtk/fields_000003.vtr"}) {
+    EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
+  }
+  // Nothing left to run: refused, the files unchanged.
+  r = run("run " + cfd + " --set time.end=4 --out " + b.string() + " --restart");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("nothing to continue"), std::string::npos) << r.output;
+  EXPECT_EQ(slurp(a / "motions.csv"), slurp(b / "motions.csv"));
+  // A run into a folder that holds one points to --restart.
+  r = run("run " + cfd + " --set time.end=6 --out " + b.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--restart"), std::string::npos) << r.output;
+  // A quasi-static ship run has no checkpoint: it takes seconds.
+  r = run("run " + kBarge + " --out " + b.string() + " --restart");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("takes seconds"), std::string::npos) << r.output;
+}
+
 // A CFD run that stops on a fault (here a Courant limit of 1e-9 asks for steps far below the
 // 0.1 ms floor once the water moves, as a velocity blow-up does) exits 1 naming the cause,
 // keeps the rows it wrote and leaves the CFD's fields at the stop for ParaView.
