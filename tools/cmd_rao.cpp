@@ -5,11 +5,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <mutex>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -21,6 +23,8 @@
 #include "coupling/ship_scenario.hpp"
 #include "tools/cli_args.hpp"
 #include "tools/commands.hpp"
+#include "tools/csv_rows.hpp"
+#include "tools/ship_checkpoint.hpp"
 #include "tools/ship_outputs.hpp"
 
 namespace seaflood::cli {
@@ -43,7 +47,8 @@ const char* kUsage =
     "not). Writes DIR/rao.csv (omega rad/s, roll_deg_per_m, heave_m_per_m, sway_m_per_m,\n"
     "pitch_deg_per_m per metre of wave AMPLITUDE, mean_roll_deg, phases in deg relative to the\n"
     "wave elevation at the origin) after each frequency, and DIR/rao.png at the end.\n"
-    "A stopped sweep resumes with the same command: finished frequencies are kept.\n";
+    "A stopped sweep resumes with the same command: finished frequencies are kept, and a CFD\n"
+    "frequency continues from its folder's checkpoint.bin (every time.checkpoint_every s).\n";
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
@@ -106,23 +111,59 @@ void write_rao_csv(const fs::path& file, const std::map<double, RaoRow>& rows) {
   core::write_text_atomically(file, o.str());
 }
 
-// One frequency: run, write its folder, fit.
-RaoRow run_frequency(const coupling::ShipSetup& setup, double omega, const fs::path& dir) {
+// One frequency: run, write its folder, fit. A CFD frequency checkpoints as `seaflood run`
+// does (time.checkpoint_every) and continues from its folder's checkpoint when a stopped
+// sweep is resumed; the fit reads the motions back from motions.csv, so that a continued
+// frequency gives the result of an unbroken one.
+RaoRow run_frequency(const coupling::ShipSetup& setup, double omega, const fs::path& dir,
+                     const std::function<void(const std::string&)>& say) {
   const auto& sc = setup.scenario;
   const auto wave = coupling::case_wave(sc, setup.hull.gravity, omega);
   coupling::ShipSimulation sim(setup, wave);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  ShipOutputs outputs(dir, sim.floodwater().output_columns());
-  std::vector<double> t, eta;
+  const bool cfd = sc.floodwater == "cfd";
+  const fs::path checkpoint_file = dir / "checkpoint.bin";
+  std::optional<coupling::CouplingState> resume;
+  if (cfd && fs::exists(checkpoint_file) && fs::exists(dir / "motions.csv")) {
+    resume = read_ship_checkpoint(checkpoint_file, sim.floodwater());
+    const double t_resume = static_cast<double>(resume->step) * sc.coupling_step;
+    std::ostringstream m;
+    m << "omega " << omega << " rad/s: continuing from its checkpoint at t = " << t_resume << " s";
+    say(m.str());
+    const double keep_to = t_resume + 0.5 * sc.output_every;
+    for (const char* f : {"motions.csv", "loads.csv", "flooding.csv"}) {
+      if (fs::exists(dir / f)) keep_rows_up_to(dir / f, keep_to);
+    }
+  } else {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ShipOutputs outputs(dir, sim.floodwater().output_columns(), resume.has_value());
+  coupling::CouplingCheckpoint checkpoint;
+  if (cfd) {
+    checkpoint.every =
+        static_cast<std::size_t>(std::lround(sc.checkpoint_every / sc.coupling_step));
+    checkpoint.write = [&](const coupling::CouplingState& state) {
+      write_ship_checkpoint(checkpoint_file, state, sim.floodwater());
+    };
+    if (resume) checkpoint.resume = &*resume;
+  }
+  sim.run(
+      [&](const coupling::ShipMotionSample& s) {
+        outputs.write(s, wave.elevation(0.0, 0.0, s.t));  // unramped: the phase reference
+      },
+      cfd ? &checkpoint : nullptr);
+  const auto m = read_motion_columns(dir / "motions.csv",
+                                     {"sway", "heave", "roll_deg", "pitch_deg", "wave_m"});
+  const std::vector<double>& t = m.t;
+  const std::vector<double>& eta = m.columns[4];
   std::array<std::vector<double>, seakeeping::kDofs> x;
-  sim.run([&](const coupling::ShipMotionSample& s) {
-    const double e = wave.elevation(0.0, 0.0, s.t);  // unramped: the phase reference
-    outputs.write(s, e);
-    t.push_back(s.t);
-    eta.push_back(e);
-    for (int j = 0; j < seakeeping::kDofs; ++j) x[static_cast<std::size_t>(j)].push_back(s.x(j));
-  });
+  x[seakeeping::Sway] = m.columns[0];
+  x[seakeeping::Heave] = m.columns[1];
+  x[seakeeping::Roll] = m.columns[2];
+  x[seakeeping::Pitch] = m.columns[3];
+  for (auto dof : {seakeeping::Roll, seakeeping::Pitch}) {
+    for (double& v : x[static_cast<std::size_t>(dof)]) v /= kDeg;
+  }
   const double zeta = 0.5 * sc.waves.height;
   RaoRow r;
   r.omega = omega;
@@ -204,7 +245,10 @@ int cmd_rao(const std::vector<std::string>& argv) {
     for (std::size_t i = next++; i < pending.size(); i = next++) {
       const double w = pending[i];
       try {
-        const RaoRow r = run_frequency(setup, w, out / folder_name(w));
+        const RaoRow r = run_frequency(setup, w, out / folder_name(w), [&](const std::string& m) {
+          std::lock_guard<std::mutex> g(lock);
+          say(m);
+        });
         std::lock_guard<std::mutex> g(lock);
         rows[w] = r;
         write_rao_csv(out / "rao.csv", rows);

@@ -24,80 +24,13 @@
 #include "tools/cli_args.hpp"
 #include "tools/commands.hpp"
 #include "tools/csv_rows.hpp"
+#include "tools/ship_checkpoint.hpp"
 #include "tools/ship_outputs.hpp"
 #include "tools/vtk_snapshot.hpp"
 
 namespace seaflood::cli {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-// checkpoint.bin of a ship run with the cfd floodwater: "SFSHIP01", the coupling steps done,
-// the ODE state, the motion at that time, the model's own state
-// (FloodwaterModel::save_state), "ENDSHIP.". Raw doubles: a restart continues bit for bit.
-constexpr char kShipMagic[8] = {'S', 'F', 'S', 'H', 'I', 'P', '0', '1'};
-constexpr char kShipEnd[8] = {'E', 'N', 'D', 'S', 'H', 'I', 'P', '.'};
-
-void write_ship_checkpoint(const fs::path& path, const coupling::CouplingState& state,
-                           const coupling::FloodwaterModel& model) {
-  core::write_file_atomically(path, [&](std::ostream& out) {
-    auto put = [&](const double* v, std::size_t n) {
-      out.write(reinterpret_cast<const char*>(v), static_cast<std::streamsize>(n * sizeof(double)));
-    };
-    out.write(kShipMagic, sizeof kShipMagic);
-    const auto step = static_cast<std::int64_t>(state.step);
-    const auto n = static_cast<std::int64_t>(state.y.size());
-    out.write(reinterpret_cast<const char*>(&step), sizeof step);
-    out.write(reinterpret_cast<const char*>(&n), sizeof n);
-    put(state.y.data(), static_cast<std::size_t>(n));
-    for (const auto* v : {&state.previous.x, &state.previous.v, &state.previous.a}) {
-      put(v->data(), seakeeping::kDofs);
-    }
-    model.save_state(out);
-    out.write(kShipEnd, sizeof kShipEnd);
-  });
-}
-
-// Reads the run's state and restores the model's; throws std::runtime_error naming the file.
-coupling::CouplingState read_ship_checkpoint(const fs::path& path,
-                                             coupling::FloodwaterModel& model) {
-  const std::string name = "checkpoint " + path.string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(name + ": cannot open");
-  auto get = [&](void* v, std::size_t bytes) {
-    in.read(static_cast<char*>(v), static_cast<std::streamsize>(bytes));
-    if (!in) throw std::runtime_error(name + ": truncated");
-  };
-  char tag[8];
-  get(tag, sizeof tag);
-  if (std::memcmp(tag, kShipMagic, sizeof tag) != 0) {
-    throw std::runtime_error(name + ": not a checkpoint of a ship run (version 01)");
-  }
-  std::int64_t step = 0, n = 0;
-  get(&step, sizeof step);
-  get(&n, sizeof n);
-  if (step < 0 || n < 0 || n > 100000000) throw std::runtime_error(name + ": corrupt header");
-  coupling::CouplingState state;
-  state.step = static_cast<std::size_t>(step);
-  state.y.resize(n);
-  get(state.y.data(), static_cast<std::size_t>(n) * sizeof(double));
-  for (auto* v : {&state.previous.x, &state.previous.v, &state.previous.a}) {
-    get(v->data(), seakeeping::kDofs * sizeof(double));
-  }
-  try {
-    model.restore_state(in);
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error(name + ": " + e.what() + " (was it written for this case?)");
-  }
-  get(tag, sizeof tag);
-  if (std::memcmp(tag, kShipEnd, sizeof tag) != 0) {
-    throw std::runtime_error(name + ": truncated (no end tag)");
-  }
-  return state;
-}
-
-}  // namespace
 
 // The wave and the run set up from a case, with the case's errors as InputErrors.
 std::unique_ptr<coupling::ShipSimulation> make_simulation(const coupling::ShipSetup& setup,

@@ -1,3 +1,4 @@
+// CSV rows cut back to a restart's time (see csv_rows.hpp).
 #include "tools/csv_rows.hpp"
 
 #include <fstream>

@@ -167,8 +167,8 @@ TEST(CliShip, CfdRunRestartedFromItsCheckpointEqualsAnUnbrokenOne) {
   auto r = run("run " + cfd + " --set time.end=4 --out " + b.string() + " --restart");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("restarting at t = 2"), std::string::npos) << r.output;
-  for (const char* f : {"motions.csv", "loads.csv", "flooding.csv", "checkpoint.bin",
-                        "fields.pvd", "vtk/fields_000003.vtr"}) {
+  for (const char* f : {"motions.csv", "loads.csv", "flooding.csv", "checkpoint.bin", "fields.pvd",
+                        "vtk/fields_000003.vtr"}) {
     EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
   }
   // Nothing left to run: refused, the files unchanged.
@@ -345,6 +345,30 @@ TEST(CliShip, RaoSweepResumesWithoutRecomputingFinishedFrequencies) {
           fresh("seaflood-cli-ship-rao-bad").string());
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("database.omegas"), std::string::npos) << r.output;
+}
+
+// A CFD frequency of a sweep that stopped after a checkpoint continues from it when the
+// sweep is resumed, to the result of an unbroken sweep (motions and fit, bit for bit).
+TEST(CliShip, RaoSweepContinuesAStoppedCfdFrequencyFromItsCheckpoint) {
+  const auto a = fresh("seaflood-cli-rao-cfd-a"), b = fresh("seaflood-cli-rao-cfd-b");
+  const std::string sweep = "rao " + kScen + "prr1-like-intact-with-water-rao-cfd.toml" + kSmallDb +
+                            " --set floodwater.cfd.cell_m=1.5" +
+                            " --set floodwater.cfd.max_step_s=0.05 --set waves.ramp_s=5" +
+                            " --set time.checkpoint_every=4 --omegas 1.0 --threads 1";
+  ASSERT_EQ(run(sweep + " --set time.end=12 --out " + a.string()).status, 0);
+  ASSERT_EQ(run(sweep + " --set time.end=8 --out " + b.string()).status, 0);
+  // As if stopped after the checkpoint at 8 s.
+  fs::remove(b / "omega_1.0000" / "result.toml");
+  fs::remove(b / "rao.csv");
+  const auto r = run(sweep + " --set time.end=12 --out " + b.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("continuing from its checkpoint at t = 8 s"), std::string::npos)
+      << r.output;
+  for (const char* f :
+       {"motions.csv", "loads.csv", "flooding.csv", "result.toml", "checkpoint.bin"}) {
+    EXPECT_EQ(slurp(a / "omega_1.0000" / f), slurp(b / "omega_1.0000" / f)) << f;
+  }
+  EXPECT_EQ(slurp(a / "rao.csv"), slurp(b / "rao.csv"));
 }
 
 // The database approach (`database.coefficients = "instantaneous"`) on the free barge as it
