@@ -43,6 +43,12 @@ const std::string kScen = std::string(SEAFLOOD_SOURCE_DIR) + "/scenarios/";
 const std::string kBarge = kScen + "box-barge-flooding-quasistatic.toml --set time.end=20";
 // The intact ferry on a small database, for speed (the physics is checked in tests/coupling).
 const std::string kSmallDb = " --set database.panels=16 --set 'database.omegas=\"0.1:2.0:0.1\"'";
+// The intact ship with water by CFD on a coarse 1.5 m grid (about 1,500 cells), in calm
+// water from a roll of -1.4 deg.
+const std::string kSmallCfd = kScen + "prr1-like-intact-with-water-rao-cfd.toml" + kSmallDb +
+                              " --set waves.type=none --set initial.roll_deg=-1.4" +
+                              " --set floodwater.cfd.cell_m=1.5" +
+                              " --set floodwater.cfd.max_step_s=0.05";
 
 }  // namespace
 
@@ -111,10 +117,7 @@ TEST(CliShip, BadShipCasesNameTheKeyAndWriteNothing) {
 // grid cannot resolve is refused by name.
 TEST(CliShip, CfdFloodwaterRunsTheIntactShipWithWater) {
   const auto a = fresh("seaflood-cli-cfd-a"), b = fresh("seaflood-cli-cfd-b");
-  const std::string cfd = kScen + "prr1-like-intact-with-water-rao-cfd.toml" + kSmallDb +
-                          " --set waves.type=none --set initial.roll_deg=-1.4 --set time.end=4" +
-                          " --set floodwater.cfd.cell_m=1.5 --set floodwater.cfd.max_step_s=0.05" +
-                          " --set time.vtk_every=2";
+  const std::string cfd = kSmallCfd + " --set time.end=4 --set time.vtk_every=2";
   auto r = run("run " + cfd + " --out " + a.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const auto header = first_line(a / "flooding.csv");
@@ -158,10 +161,7 @@ TEST(CliShip, CfdFloodwaterRunsTheIntactShipWithWater) {
 // its last checkpoint. Restarting a run with nothing left, or a quasi-static one, is refused.
 TEST(CliShip, CfdRunRestartedFromItsCheckpointEqualsAnUnbrokenOne) {
   const auto a = fresh("seaflood-cli-cfd-restart-a"), b = fresh("seaflood-cli-cfd-restart-b");
-  const std::string cfd = kScen + "prr1-like-intact-with-water-rao-cfd.toml" + kSmallDb +
-                          " --set waves.type=none --set initial.roll_deg=-1.4" +
-                          " --set floodwater.cfd.cell_m=1.5 --set floodwater.cfd.max_step_s=0.05" +
-                          " --set time.vtk_every=1 --set time.checkpoint_every=1";
+  const std::string cfd = kSmallCfd + " --set time.vtk_every=1 --set time.checkpoint_every=1";
   ASSERT_EQ(run("run " + cfd + " --set time.end=4 --out " + a.string()).status, 0);
   ASSERT_EQ(run("run " + cfd + " --set time.end=2 --out " + b.string()).status, 0);
   auto r = run("run " + cfd + " --set time.end=4 --out " + b.string() + " --restart");
