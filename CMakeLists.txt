@@ -31,6 +31,9 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 find_package(TOML11 REQUIRED)
+# Open MPI spreads the frequencies of a `seaflood rao` sweep over ranks and machines
+# (tools/mpi_ranks.hpp); without it the sweep runs in threads on one machine.
+find_package(MPI COMPONENTS CXX)
 
 # Sources are globbed per library folder so that adding a file needs no CMake edit;
 # one concept per file is the rule, and the glob keeps the folder the single source of truth.

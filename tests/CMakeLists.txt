@@ -14,7 +14,8 @@ function(seaflood_add_tests lib)
       target_compile_definitions(${exe} PRIVATE
         SEAFLOOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         SEAFLOOD_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/${lib}/data"
-        SEAFLOOD_CLI="$<TARGET_FILE:seaflood>")
+        SEAFLOOD_CLI="$<TARGET_FILE:seaflood>"
+        SEAFLOOD_MPIEXEC="$<$<BOOL:${MPI_CXX_FOUND}>:${MPIEXEC_EXECUTABLE}>")
       # Label = the kind of test (ctest -L unit); the name starts with the library
       # (ctest -R "^ns[.]").
       gtest_discover_tests(${exe} TEST_PREFIX "${lib}." PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 60)

@@ -24,6 +24,7 @@
 #include "tools/cli_args.hpp"
 #include "tools/commands.hpp"
 #include "tools/csv_rows.hpp"
+#include "tools/mpi_ranks.hpp"
 #include "tools/ship_checkpoint.hpp"
 #include "tools/ship_outputs.hpp"
 
@@ -48,7 +49,11 @@ const char* kUsage =
     "pitch_deg_per_m per metre of wave AMPLITUDE, mean_roll_deg, phases in deg relative to the\n"
     "wave elevation at the origin) after each frequency, and DIR/rao.png at the end.\n"
     "A stopped sweep resumes with the same command: finished frequencies are kept, and a CFD\n"
-    "frequency continues from its folder's checkpoint.bin (every time.checkpoint_every s).\n";
+    "frequency continues from its folder's checkpoint.bin (every time.checkpoint_every s).\n"
+    "\n"
+    "  mpirun -np R seaflood rao ...   (seaflood built with Open MPI) deals the frequencies\n"
+    "  round-robin over R ranks, on one machine or several that share DIR; each rank runs its\n"
+    "  own N threads, and rank 0 gathers rao.csv and the plot at the end.\n";
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
@@ -208,12 +213,18 @@ int cmd_rao(const std::vector<std::string>& argv) {
     if (!(w > 0.0) || !std::isfinite(w)) throw UsageError("--omegas: frequencies are > 0 (rad/s)");
   }
   const fs::path case_file = args.positional().front();
+  // Under mpirun each rank runs its share of the frequencies (dealt round-robin), with its
+  // own threads; rank 0 writes resolved.toml, rao.csv and the plot.
+  const MpiRanks ranks;
   const auto scenario = coupling::read_ship_scenario(case_file, sets);
   if (scenario.waves.type != "regular") {
     throw core::InputError(case_file.string(), 0, "waves.type",
                            "an RAO sweep needs regular waves (their height and heading are used)");
   }
-  auto say = [](const std::string& s) { std::cerr << "seaflood rao: " << s << "\n"; };
+  const std::string who = ranks.size() > 1 ? "seaflood rao [rank " + std::to_string(ranks.rank()) +
+                                                 " of " + std::to_string(ranks.size()) + "]: "
+                                           : std::string("seaflood rao: ");
+  auto say = [&who](const std::string& s) { std::cerr << who << s << "\n"; };
   const auto setup = coupling::prepare_ship(scenario, say);
   const auto& dbw = setup.database.omegas;
   for (double w : omegas) {
@@ -224,20 +235,32 @@ int cmd_rao(const std::vector<std::string>& argv) {
       throw core::InputError(case_file.string(), 0, "database.omegas", m.str());
     }
   }
-  fs::create_directories(out);
-  core::write_text_atomically(out / "resolved.toml", coupling::resolved_toml(scenario));
-
-  std::map<double, RaoRow> rows;
-  std::vector<double> pending;
-  for (double w : omegas) {
-    const fs::path result = out / folder_name(w) / "result.toml";
-    if (fs::exists(result)) {
-      rows[w] = read_result(result);
-    } else {
-      pending.push_back(w);
-    }
+  if (ranks.rank() == 0) {
+    fs::create_directories(out);
+    core::write_text_atomically(out / "resolved.toml", coupling::resolved_toml(scenario));
   }
-  if (!rows.empty()) say("resuming: " + std::to_string(rows.size()) + " frequencies already done");
+  ranks.barrier();
+
+  // The finished frequencies (result.toml) are kept; every rank reads the same list before
+  // any of them writes a new one.
+  auto finished = [&] {
+    std::map<double, RaoRow> done;
+    for (double w : omegas) {
+      const fs::path result = out / folder_name(w) / "result.toml";
+      if (fs::exists(result)) done[w] = read_result(result);
+    }
+    return done;
+  };
+  std::map<double, RaoRow> rows = finished();
+  std::vector<double> pending;
+  std::size_t dealt = 0;
+  for (double w : omegas) {
+    if (rows.count(w) == 0 && ranks.owns(dealt++)) pending.push_back(w);
+  }
+  ranks.barrier();
+  if (!rows.empty() && ranks.rank() == 0) {
+    say("resuming: " + std::to_string(rows.size()) + " frequencies already done");
+  }
   std::mutex lock;
   std::atomic<std::size_t> next{0};
   std::vector<std::string> failures;
@@ -251,7 +274,7 @@ int cmd_rao(const std::vector<std::string>& argv) {
         });
         std::lock_guard<std::mutex> g(lock);
         rows[w] = r;
-        write_rao_csv(out / "rao.csv", rows);
+        if (ranks.rank() == 0) write_rao_csv(out / "rao.csv", rows);
         std::ostringstream m;
         m << "omega " << w << " rad/s: roll " << r.roll << " deg/m, heave " << r.heave
           << " m/m, mean roll " << r.mean_roll << " deg" << (r.steady ? "" : " (NOT steady)")
@@ -271,17 +294,19 @@ int cmd_rao(const std::vector<std::string>& argv) {
   for (int k = 0; k < std::min<int>(threads, static_cast<int>(pending.size())); ++k)
     pool.emplace_back(worker);
   for (auto& th : pool) th.join();
-  write_rao_csv(out / "rao.csv", rows);
-  run_plot_script("plot_rao.py", shell_quote((out / "rao.csv").string()) + " --out " +
-                                     shell_quote((out / "rao.png").string()) +
-                                     " --dof roll --title " + shell_quote(scenario.title));
-  say("wrote " + (out / "rao.csv").string());
-  if (!failures.empty()) {
-    say(std::to_string(failures.size()) +
-        " frequencies failed; run the same command again to retry them");
-    return 1;
+  const long failed = ranks.sum(static_cast<long>(failures.size()));  // (waits for every rank)
+  if (ranks.rank() == 0) {
+    if (ranks.size() > 1) rows = finished();  // the other ranks' frequencies too
+    write_rao_csv(out / "rao.csv", rows);
+    run_plot_script("plot_rao.py", shell_quote((out / "rao.csv").string()) + " --out " +
+                                       shell_quote((out / "rao.png").string()) +
+                                       " --dof roll --title " + shell_quote(scenario.title));
+    say("wrote " + (out / "rao.csv").string());
+    if (failed > 0) {
+      say(std::to_string(failed) + " frequencies failed; run the same command again to retry them");
+    }
   }
-  return 0;
+  return failed > 0 ? 1 : 0;
 }
 
 }  // namespace seaflood::cli

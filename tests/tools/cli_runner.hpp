@@ -15,8 +15,9 @@ struct CliRun {
   std::string output;
 };
 
-inline CliRun run_cli(const std::string& args) {
-  const std::string cmd = std::string(SEAFLOOD_CLI) + " " + args + " 2>&1";
+// `prefix` goes before the command (e.g. an mpiexec launch).
+inline CliRun run_cli(const std::string& args, const std::string& prefix = "") {
+  const std::string cmd = prefix + std::string(SEAFLOOD_CLI) + " " + args + " 2>&1";
   CliRun r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;

@@ -347,6 +347,26 @@ TEST(CliShip, RaoSweepResumesWithoutRecomputingFinishedFrequencies) {
   EXPECT_NE(r.output.find("database.omegas"), std::string::npos) << r.output;
 }
 
+// `mpirun -np 2 seaflood rao` deals the frequencies over two ranks (one each, a third to
+// rank 0) and gathers the same rao.csv as one process with threads. Skipped when seaflood
+// was built without MPI.
+TEST(CliShip, RaoSweepOverMpiRanksEqualsTheThreadedSweep) {
+  const std::string mpiexec = SEAFLOOD_MPIEXEC;
+  if (mpiexec.empty()) GTEST_SKIP() << "seaflood was built without MPI";
+  const auto a = fresh("seaflood-cli-rao-threads"), b = fresh("seaflood-cli-rao-mpi");
+  const std::string sweep = "rao " + kScen + "prr1-like-intact-rao.toml" + kSmallDb +
+                            " --set time.end=120 --omegas 0.5,0.7,0.9";
+  ASSERT_EQ(run(sweep + " --threads 2 --out " + a.string()).status, 0);
+  // (root in a container: Open MPI refuses without these)
+  const auto r = seaflood::test::run_cli(
+      sweep + " --threads 1 --out " + b.string(),
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + mpiexec +
+          " --oversubscribe -np 2 ");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("[rank 1 of 2]: omega 0.7 rad/s"), std::string::npos) << r.output;
+  EXPECT_EQ(slurp(a / "rao.csv"), slurp(b / "rao.csv"));
+}
+
 // A CFD frequency of a sweep that stopped after a checkpoint continues from it when the
 // sweep is resumed, to the result of an unbroken sweep (motions and fit, bit for bit).
 TEST(CliShip, RaoSweepContinuesAStoppedCfdFrequencyFromItsCheckpoint) {
