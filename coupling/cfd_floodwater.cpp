@@ -64,6 +64,37 @@ CfdFloodwater::CfdFloodwater(const Compartments& compartments, std::vector<doubl
                              "holds water but is not in the CFD domain");
     }
   }
+  // The vents of the domain's compartments: each ends in a cell of its compartment on the
+  // grid (a vent into a wall, a plate's side or another space is refused by name).
+  const ns::RectilinearGrid& g = domain_.grid;
+  for (const Vent& v : compartments.vents) {
+    if (std::count(domain_.included.begin(), domain_.included.end(), v.compartment_index) == 0) {
+      continue;
+    }
+    std::array<int, 3> ijk{};
+    bool inside = true;
+    for (int axis = 0; axis < 3; ++axis) {
+      const Eigen::VectorXd& nodes = g.nodes(axis);
+      const auto it = std::upper_bound(nodes.data(), nodes.data() + nodes.size(), v.at[axis]);
+      ijk[axis] = static_cast<int>(it - nodes.data()) - 1;
+      inside = inside && ijk[axis] >= 0 && ijk[axis] < g.cells(axis);
+    }
+    const int cell = inside ? g.cell_index(ijk[0], ijk[1], ijk[2]) : -1;
+    if (cell < 0 ||
+        domain_.cell_compartment[static_cast<std::size_t>(cell)] != v.compartment_index) {
+      std::ostringstream m;
+      m << "the vent ends in a cell that is not " << v.compartment << "'s on the CFD grid of "
+        << options_.domain.cell << " m cells (in a wall or another space): move at_m "
+        << "half a cell into " << v.compartment;
+      throw core::InputError(compartments.file.string(), 0, v.name, m.str());
+    }
+    ns::Vent vent;
+    vent.name = v.name;
+    vent.at = v.at;
+    vent.area = v.area;
+    vent.discharge_coefficient = v.discharge_coefficient;
+    vents_.push_back(vent);
+  }
   volumes_.assign(compartments.compartments.size(), 0.0);
   opening_volume_.assign(compartments.openings.size(), 0.0);
   opening_flow_.assign(compartments.openings.size(), 0.0);
@@ -124,6 +155,7 @@ void CfdFloodwater::make_solver() {
   c.pressure_tolerance = options_.pressure_tolerance;
   c.face_weight = options_.face_weight;
   c.air.model = options_.air;
+  c.air.vents = vents_;
   c.frame_origin = Eigen::Vector3d(0.0, 0.0, options_.design_draft);
   c.frame_motion = [this](double t) { return frame_motion(t); };
   c.initial_water = [](const Eigen::Vector3d&) { return 0.0; };  // set exactly below
@@ -206,6 +238,11 @@ void CfdFloodwater::start(double t0, const ShipKinematics& k0) {
   }
   solver_->restore(fields, t0, 0);
   solver_->initialise_pressure();
+  // Air that no open face reaches (a compartment whose openings are all under water) was
+  // shut in at atmospheric pressure, before the damage let the sea push on it.
+  if (options_.air != ns::AirModel::kIncompressible) {
+    solver_->start_trapped_air_at_atmospheric_pressure();
+  }
   update_load();
 }
 
@@ -461,6 +498,7 @@ std::string CfdFloodwater::describe() const {
     o << "; " << op.name << " " << of.faces.size() << " faces, " << of.area << " m^2 (opening "
       << op.area << ")";
   }
+  for (const ns::Vent& v : vents_) o << "; vent " << v.name << " " << v.area << " m^2";
   return o.str();
 }
 

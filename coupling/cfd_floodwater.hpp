@@ -150,6 +150,7 @@ class CfdFloodwater final : public FloodwaterModel {
   std::vector<double> opening_volume_;           // m^3 passed so far, per opening of the file
   std::vector<double> opening_flow_;             // m^3/s at the last coupling time
   std::vector<std::uint8_t> compartment_cells_;  // the cells whose pressure loads the ship
+  std::vector<ns::Vent> vents_;                  // the domain's compartments' [[vent]]s
 };
 
 }  // namespace seaflood::coupling

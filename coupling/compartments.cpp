@@ -323,6 +323,30 @@ Compartments read_compartments(const std::filesystem::path& file) {
       out.openings.push_back(std::move(o));
     }
   }
+  if (root.has("vent")) {
+    for (const auto& t : root.array_of_tables("vent")) {
+      Vent v;
+      v.name = t.string("name");
+      claim_name(t, v.name);
+      v.compartment = t.string("compartment");
+      v.compartment_index = out.index_of(v.compartment);
+      if (v.compartment_index < 0) {
+        t.fail("compartment", "no compartment '" + v.compartment + "' to vent");
+      }
+      v.at = read_point(t, "at_m");
+      v.area = t.positive("area_m2");
+      v.discharge_coefficient = t.number_or("discharge_coefficient", 0.6);
+      if (!(v.discharge_coefficient > 0.0 && v.discharge_coefficient <= 1.0))
+        t.fail("discharge_coefficient", "must lie in (0, 1]");
+      t.reject_unknown_keys();
+      const auto& c = out.compartments[static_cast<std::size_t>(v.compartment_index)];
+      if (outside_distance(c.shape, v.at) > 0.0) {
+        t.fail("at_m", "the vent's inner end lies outside '" + c.name +
+                           "' (it must be inside, e.g. just below its top)");
+      }
+      out.vents.push_back(std::move(v));
+    }
+  }
   root.reject_unknown_keys();
   return out;
 }

@@ -50,10 +50,23 @@ struct Opening {
   bool to_sea() const { return compartment[0] < 0 || compartment[1] < 0; }
 };
 
+// An air pipe (or small hole) from a compartment to the atmosphere ([[vent]]): the CFD
+// floodwater passes the compartment's air through it by the orifice law (ns::Vent, docs/
+// validation/ns-trapped-air.md); the quasi-static model treats every compartment as vented.
+struct Vent {
+  std::string name;
+  std::string compartment;
+  int compartment_index = -1;
+  Eigen::Vector3d at = Eigen::Vector3d::Zero();  // m, ship axes: inside the compartment
+  double area = 0.0;                             // m^2
+  double discharge_coefficient = 0.6;
+};
+
 struct Compartments {
   std::filesystem::path file;
   std::vector<Compartment> compartments;
   std::vector<Opening> openings;
+  std::vector<Vent> vents;
   // Index of the compartment called name, or -1 if there is none ("sea" included).
   int index_of(const std::string& name) const;
 };
@@ -63,8 +76,9 @@ struct Compartments {
 // (0, 1]; overlapping compartments (touching walls are fine); an opening that joins an
 // unknown name, a compartment to itself or the sea to the sea; a sea opening whose name does
 // not begin with "damage"; an opening centre more than 1 mm outside a compartment it joins;
-// a non-positive size; a discharge coefficient outside (0, 1]: each a core::InputError
-// naming the file, line and key.
+// a non-positive size; a discharge coefficient outside (0, 1]; a vent into an unknown
+// compartment or outside its compartment: each a core::InputError naming the file, line
+// and key.
 Compartments read_compartments(const std::filesystem::path& file);
 
 }  // namespace seaflood::coupling

@@ -59,6 +59,13 @@ class Solver {
   // values; the velocity is left as it is. In a fluid at rest this is the hydrostatic
   // pressure (and, in an accelerating frame, its tilted counterpart).
   void initialise_pressure();
+  // Every air region (cells with alpha < 1/2 joined through interior faces) that reaches
+  // no open face is shifted to the atmosphere's pressure at its top cell: trapped air starts
+  // at atmospheric pressure, as in a compartment closed in the open air and then flooded
+  // (the constructor does it; call it again after setting alpha and initialise_pressure());
+  // the water keeps its hydrostatic pressure. Nothing is shifted in a closed domain, whose
+  // pressure the reference cell already fixes at p = 0 (atmospheric) in the air.
+  void start_trapped_air_at_atmospheric_pressure();
   const MixtureProperties& mixture() const { return mixture_; }
   const PressureSolver& pressure_solver() const { return projection_.solver(); }
   const FaceTopology& face_topology() const { return faces_; }
@@ -79,12 +86,6 @@ class Solver {
  private:
   // The air terms of the projection at time() (nullptr: incompressible air, no vents).
   const AirTerms* air_terms();
-  // Every air region (cells with alpha < 1/2 joined through interior faces) that reaches
-  // no open face is shifted to the atmosphere's pressure at its top cell: trapped air starts
-  // at atmospheric pressure, as in a compartment closed in the open air and then flooded;
-  // the water keeps its hydrostatic pressure. Nothing is shifted in a closed domain, whose
-  // pressure the reference cell already fixes at p = 0 (atmospheric) in the air.
-  void start_trapped_air_at_atmospheric_pressure();
   // Largest step that keeps each vent's outflow within the Courant limit of its cell,
   // from the orifice law at the present pressure (a function of the saved state, so a
   // restart takes the same steps).

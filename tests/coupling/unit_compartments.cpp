@@ -59,6 +59,12 @@ TEST(Compartments, ValidFileReadsWithDefaults) {
   EXPECT_NEAR(damage.area, 0.25 * std::numbers::pi * 0.05 * 0.05, 1e-15);
   EXPECT_EQ(damage.discharge_coefficient, 0.7);
   EXPECT_FALSE(damage.open);
+
+  ASSERT_EQ(c.vents.size(), 1u);
+  EXPECT_EQ(c.vents[0].name, "air_pipe_A");
+  EXPECT_EQ(c.vents[0].compartment_index, 0);
+  EXPECT_EQ(c.vents[0].area, 0.001);
+  EXPECT_EQ(c.vents[0].discharge_coefficient, 0.6);
 }
 
 TEST(Compartments, PermeabilityScalesVolumeAndSurfaceNotCentroids) {
@@ -124,7 +130,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"width_zero.toml", "opening.width_m", "must be positive"},
         BadCase{"diameter_negative.toml", "opening.diameter_m", "must be positive"},
         BadCase{"cd_out_of_range.toml", "opening.discharge_coefficient", "(0, 1]"},
-        BadCase{"horizontal_with_normal.toml", "opening.normal", "only a vertical opening"}),
+        BadCase{"horizontal_with_normal.toml", "opening.normal", "only a vertical opening"},
+        BadCase{"vent_outside.toml", "vent.at_m", "lies outside 'A'"},
+        BadCase{"vent_unknown_compartment.toml", "vent.compartment", "no compartment 'C'"}),
     [](const testing::TestParamInfo<BadCase>& info) {
       std::string name = info.param.file;
       name = name.substr(0, name.find('.'));

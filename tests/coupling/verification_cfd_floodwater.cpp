@@ -140,3 +140,81 @@ TEST(CfdFloodwater, HeavyTankHeaveHasTheFrozenWaterFrequency) {
     EXPECT_LT(std::abs(r.mean), 1e-3) << "fraction " << fraction;
   }
 }
+
+namespace {
+
+// A side tank of the box barge (x -0.5..0.5 m, y -0.3 m to the port shell at 0.4 m, keel to
+// 0.7 m), empty, with a side damage 0.4 m long and 0.1 m high (one cell row, so that the
+// air cannot bubble out through its upper part) at its bottom into a box of sea; the barge
+// held at its design draft (0.5 m) for `duration` s. Returns the tank's water (m^3).
+double held_side_tank_fill(bool vented, double duration) {
+  const Hull hull = read_hull(fs::path(SEAFLOOD_SOURCE_DIR) / "hulls/box-barge/hull.toml");
+  Compartments cs;
+  cs.file = "side-tank (test)";
+  Compartment t;
+  t.name = "T";
+  t.shape = make_box({-0.5, -0.3, 0.0}, {0.5, 0.4, 0.7});
+  t.floodable_volume = volume(t.shape);
+  cs.compartments.push_back(t);
+  Opening damage;
+  damage.name = "damage";
+  damage.connects = {"T", "sea"};
+  damage.compartment = {0, -1};
+  damage.kind = OpeningKind::kVertical;
+  damage.normal_axis = 1;
+  damage.centre = {0.0, 0.4, 0.05};
+  damage.width = 0.4;
+  damage.height = 0.1;
+  damage.area = 0.04;
+  cs.openings.push_back(damage);
+  if (vented) {
+    Vent v;
+    v.name = "air_pipe";
+    v.compartment = "T";
+    v.compartment_index = 0;
+    v.at = {0.0, 0.0, 0.65};
+    v.area = 0.01;  // (an air pipe of 0.11 m: under 100 Pa to pass the inflow's air)
+    cs.vents.push_back(v);
+  }
+  CfdFloodwaterOptions o;
+  o.domain.cell = 0.1;
+  NsDomainOptions::SeaBox sea;
+  sea.min = {-0.7, 0.0, -0.2};
+  sea.max = {0.7, 0.8, 0.8};
+  o.domain.sea = sea;
+  o.domain.hull = &hull;
+  o.coupling_step = 0.02;
+  o.design_draft = hull.draft;
+  o.gravity = hull.gravity;
+  o.fluids.water_density = hull.water_density;
+  o.time_step.courant_limit = 0.5;
+  o.time_step.max_step = 0.01;
+  CfdFloodwater cfd(cs, {0.0}, o);
+  const ShipKinematics held;  // at the design draft, upright, at rest
+  cfd.start(0.0, held);
+  for (int n = 0; n * o.coupling_step < duration - 1e-9; ++n) {
+    cfd.advance(n * o.coupling_step, held, (n + 1) * o.coupling_step, held);
+  }
+  Eigen::VectorXd none;
+  return cfd.outputs(duration, held.x, none).at(0);  // T.volume_m3
+}
+
+}  // namespace
+
+// A compartment flooded through a side damage at its bottom fills to the sea's level only
+// if its air can leave. With a [[vent]] (an air pipe to the atmosphere, ns::Vent) the tank
+// fills to the outside level: the orifice law (Cd 0.6, 0.04 m^2, 0.45 m of head to the
+// opening's centre) fills its 0.35 m^3 in about 9 s; after 12 s it must hold that within
+// half a cell row (0.035 m^3). Without one its air, an isothermal gas shut in at
+// atmospheric pressure, is compressed by the head only (p V = const: about 5% of its
+// 0.49 m^3), so some 0.02-0.03 m^3 enters.
+TEST(CfdFloodwater, AVentedSideTankFillsToTheSeaLevelAnUnventedOneHardly) {
+  const double full_to_draft = 1.0 * 0.7 * 0.5;
+  const double vented = held_side_tank_fill(true, 12.0);
+  const double sealed = held_side_tank_fill(false, 12.0);
+  std::printf("side tank after 12 s: vented %.4f m^3, sealed %.4f m^3 (to the draft %.4f m^3)\n",
+              vented, sealed, full_to_draft);
+  EXPECT_NEAR(vented, full_to_draft, 0.035);
+  EXPECT_GT(sealed, 0.01);  // the air does compress
+  EXPECT_LT(sealed, 0.04);
+}
