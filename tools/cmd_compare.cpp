@@ -190,19 +190,20 @@ int cmd_compare(const std::vector<std::string>& argv) {
   }
   std::cout << "seaflood compare: wrote " << (out / "compare.csv").string() << "\n";
   if (plot) {
-    std::string rao_args, run_args, run_labels;
+    // (the files first, then the labels: the scripts' argparse takes no file after an option)
+    std::string rao_args, rao_labels, run_args, run_labels;
     for (const auto& e : entries) {
       if (e.sweep) {
-        rao_args +=
-            shell_quote((e.dir / "rao.csv").string()) + " --label " + shell_quote(e.label) + " ";
+        rao_args += shell_quote((e.dir / "rao.csv").string()) + " ";
+        rao_labels += "--label " + shell_quote(e.label) + " ";
       } else {
         run_args += shell_quote((e.dir / "motions.csv").string()) + " ";
         run_labels += shell_quote(e.label) + " ";
       }
     }
     if (!rao_args.empty()) {
-      run_plot_script("plot_rao.py",
-                      rao_args + "--out " + shell_quote((out / "compare_rao.png").string()));
+      run_plot_script("plot_rao.py", rao_args + rao_labels + "--out " +
+                                         shell_quote((out / "compare_rao.png").string()));
     }
     if (!run_args.empty()) {
       run_plot_script("plot_decay.py", run_args + "--out " +

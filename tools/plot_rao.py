@@ -49,7 +49,7 @@ def main():
     ax.set_title(a.title)
     ax.grid(True, alpha=0.3)
     if len(a.csv) > 1 or a.label:
-        ax.legend()
+        ax.legend(fontsize=7, loc="upper right")
     fig.tight_layout()
     fig.savefig(a.out)
 

@@ -340,6 +340,13 @@ TEST(CliShip, RaoSweepResumesWithoutRecomputingFinishedFrequencies) {
   int rows = 0;
   for (std::string l; std::getline(csv, l);) ++rows;
   EXPECT_EQ(rows, 3);  // header and two frequencies
+  // Two sweeps side by side: the table and the RAO plot (python3 and matplotlib are
+  // installed by tools/install-deps).
+  const auto cmp = fresh("seaflood-cli-ship-rao-compare");
+  r = run("compare " + d.string() + " " + d.string() + " --out " + cmp.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(cmp / "compare.csv"));
+  EXPECT_TRUE(fs::exists(cmp / "compare_rao.png")) << r.output;
   // A frequency outside the database: clear error before anything runs.
   r = run("rao " + kScen + "prr1-like-intact-rao.toml" + kSmallDb + " --omegas 2.5 --out " +
           fresh("seaflood-cli-ship-rao-bad").string());
@@ -358,10 +365,10 @@ TEST(CliShip, RaoSweepOverMpiRanksEqualsTheThreadedSweep) {
                             " --set time.end=120 --omegas 0.5,0.7,0.9";
   ASSERT_EQ(run(sweep + " --threads 2 --out " + a.string()).status, 0);
   // (root in a container: Open MPI refuses without these)
-  const auto r = seaflood::test::run_cli(
-      sweep + " --threads 1 --out " + b.string(),
-      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + mpiexec +
-          " --oversubscribe -np 2 ");
+  const auto r =
+      seaflood::test::run_cli(sweep + " --threads 1 --out " + b.string(),
+                              "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
+                                  mpiexec + " --oversubscribe -np 2 ");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("[rank 1 of 2]: omega 0.7 rad/s"), std::string::npos) << r.output;
   EXPECT_EQ(slurp(a / "rao.csv"), slurp(b / "rao.csv"));
