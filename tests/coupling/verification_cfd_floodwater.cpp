@@ -6,8 +6,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <numbers>
+#include <optional>
 
+#include "core/input_error.hpp"
 #include "coupling/cfd_floodwater.hpp"
+#include "coupling/ns_domain.hpp"
 #include "coupling/ship_motion.hpp"
 #include "ns/solver.hpp"
 #include "seakeeping/hull.hpp"
@@ -217,4 +220,52 @@ TEST(CfdFloodwater, AVentedSideTankFillsToTheSeaLevelAnUnventedOneHardly) {
   EXPECT_NEAR(vented, full_to_draft, 0.035);
   EXPECT_GT(sealed, 0.01);  // the air does compress
   EXPECT_LT(sealed, 0.04);
+}
+
+// A vent whose inner end lies inside its compartment but in a cell that the grid's
+// staircase gives to no compartment (a tank with a chamfered top corner on 0.1 m cells):
+// refused by name, before anything runs.
+TEST(CfdFloodwater, AVentEndingInAWallCellOfTheGridIsRefusedByName) {
+  Compartments cs;
+  cs.file = "chamfered-tank (test)";
+  Compartment t;
+  t.name = "T";
+  t.shape = make_prism(-0.5, 0.5, {{-0.3, 0.0}, {0.4, 0.0}, {0.4, 0.7}, {0.05, 0.7}, {-0.3, 0.35}});
+  t.floodable_volume = volume(t.shape);
+  cs.compartments.push_back(t);
+  CfdFloodwaterOptions o;
+  o.domain.cell = 0.1;
+  // A point of T in a cell the grid does not give to T (sampled, so the test does not
+  // depend on how the grid rounds the chamfer).
+  const NsDomain domain = build_ns_domain(cs, o.domain);
+  const auto& g = domain.grid;
+  std::optional<Eigen::Vector3d> in_wall;
+  for (int c = 0; c < g.cell_count() && !in_wall; ++c) {
+    if (domain.cell_compartment[static_cast<std::size_t>(c)] == 0) continue;
+    const auto [i, j, k] = g.cell_ijk(c);
+    for (double f : {0.1, 0.3, 0.5, 0.7, 0.9}) {
+      const Eigen::Vector3d p(g.nodes(0)[i] + f * g.widths(0)[i],
+                              g.nodes(1)[j] + f * g.widths(1)[j],
+                              g.nodes(2)[k] + (1.0 - f) * g.widths(2)[k]);
+      if (outside_distance(t.shape, p) < -1e-6) {
+        in_wall = p;
+        break;
+      }
+    }
+  }
+  ASSERT_TRUE(in_wall.has_value()) << "the staircase gave every point of T to T";
+  Vent v;
+  v.name = "air_pipe";
+  v.compartment = "T";
+  v.compartment_index = 0;
+  v.at = *in_wall;
+  v.area = 0.01;
+  cs.vents.push_back(v);
+  try {
+    CfdFloodwater cfd(cs, {0.0}, o);
+    FAIL() << "a vent at (" << in_wall->transpose() << ") was accepted";
+  } catch (const seaflood::core::InputError& e) {
+    EXPECT_EQ(e.key(), "air_pipe") << e.what();
+    EXPECT_NE(std::string(e.what()).find("not T's on the CFD grid"), std::string::npos) << e.what();
+  }
 }
