@@ -66,20 +66,11 @@ CfdFloodwater::CfdFloodwater(const Compartments& compartments, std::vector<doubl
   }
   // The vents of the domain's compartments: each ends in a cell of its compartment on the
   // grid (a vent into a wall, a plate's side or another space is refused by name).
-  const ns::RectilinearGrid& g = domain_.grid;
   for (const Vent& v : compartments.vents) {
     if (std::count(domain_.included.begin(), domain_.included.end(), v.compartment_index) == 0) {
       continue;
     }
-    std::array<int, 3> ijk{};
-    bool inside = true;
-    for (int axis = 0; axis < 3; ++axis) {
-      const Eigen::VectorXd& nodes = g.nodes(axis);
-      const auto it = std::upper_bound(nodes.data(), nodes.data() + nodes.size(), v.at[axis]);
-      ijk[axis] = static_cast<int>(it - nodes.data()) - 1;
-      inside = inside && ijk[axis] >= 0 && ijk[axis] < g.cells(axis);
-    }
-    const int cell = inside ? g.cell_index(ijk[0], ijk[1], ijk[2]) : -1;
+    const int cell = domain_.grid.cell_containing(v.at);
     if (cell < 0 ||
         domain_.cell_compartment[static_cast<std::size_t>(cell)] != v.compartment_index) {
       std::ostringstream m;

@@ -73,6 +73,18 @@ std::array<int, 3> RectilinearGrid::cell_ijk(int cell) const {
   return {i, rest % cell_counts_[1], rest / cell_counts_[1]};
 }
 
+int RectilinearGrid::cell_containing(const Eigen::Vector3d& point) const {
+  std::array<int, 3> ijk{};
+  for (int axis = 0; axis < 3; ++axis) {
+    const Eigen::VectorXd& n = nodes_[axis];
+    const double x = point[axis];
+    if (!(x >= n[0] && x <= n[n.size() - 1])) return -1;
+    const auto upper = std::upper_bound(n.data(), n.data() + n.size(), x);
+    ijk[axis] = std::clamp(static_cast<int>(upper - n.data()) - 1, 0, cell_counts_[axis] - 1);
+  }
+  return cell_index(ijk[0], ijk[1], ijk[2]);
+}
+
 int RectilinearGrid::face_count(int axis) const {
   const auto dims = face_dims(axis);
   return dims[0] * dims[1] * dims[2];

@@ -34,6 +34,9 @@ class RectilinearGrid {
   // Distance in the cell array between neighbours along `axis`.
   int cell_stride(int axis) const { return cell_strides_[axis]; }
   std::array<int, 3> cell_ijk(int cell) const;
+  // The cell whose box holds the point (a point on a node belongs to the cell above it, the
+  // last node to the last cell); -1 outside the grid.
+  int cell_containing(const Eigen::Vector3d& point) const;
 
   std::array<int, 3> face_dims(int axis) const {
     std::array<int, 3> dims = cell_counts_;

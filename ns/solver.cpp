@@ -69,18 +69,8 @@ Solver::Solver(NsCase ns_case)
     if (!(vent.discharge_coefficient > 0.0 && vent.discharge_coefficient <= 1.0)) {
       throw std::invalid_argument(what + "needs a discharge coefficient in (0, 1]");
     }
-    std::array<int, 3> ijk{};
-    for (int axis = 0; axis < 3; ++axis) {
-      const Eigen::VectorXd& nodes = case_.grid.nodes(axis);
-      const double x = vent.at[axis];
-      if (!(x >= nodes[0] && x <= nodes[nodes.size() - 1])) {
-        throw std::invalid_argument(what + "lies outside the grid");
-      }
-      const auto upper = std::upper_bound(nodes.data(), nodes.data() + nodes.size(), x);
-      ijk[axis] =
-          std::clamp(static_cast<int>(upper - nodes.data()) - 1, 0, case_.grid.cells(axis) - 1);
-    }
-    const int cell = case_.grid.cell_index(ijk[0], ijk[1], ijk[2]);
+    const int cell = case_.grid.cell_containing(vent.at);
+    if (cell < 0) throw std::invalid_argument(what + "lies outside the grid");
     if (case_.grid.is_solid(cell)) throw std::invalid_argument(what + "lies in a solid cell");
     vent_cells_.push_back(cell);
   }
