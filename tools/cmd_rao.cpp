@@ -23,7 +23,6 @@
 #include "coupling/ship_scenario.hpp"
 #include "tools/cli_args.hpp"
 #include "tools/commands.hpp"
-#include "tools/csv_rows.hpp"
 #include "tools/mpi_ranks.hpp"
 #include "tools/ship_checkpoint.hpp"
 #include "tools/ship_outputs.hpp"
@@ -134,24 +133,14 @@ RaoRow run_frequency(const coupling::ShipSetup& setup, double omega, const fs::p
     std::ostringstream m;
     m << "omega " << omega << " rad/s: continuing from its checkpoint at t = " << t_resume << " s";
     say(m.str());
-    const double keep_to = t_resume + 0.5 * sc.output_every;
-    for (const char* f : {"motions.csv", "loads.csv", "flooding.csv"}) {
-      if (fs::exists(dir / f)) keep_rows_up_to(dir / f, keep_to);
-    }
+    keep_ship_rows_up_to(dir, t_resume, sc.output_every);
   } else {
     fs::remove_all(dir);
     fs::create_directories(dir);
   }
   ShipOutputs outputs(dir, sim.floodwater().output_columns(), resume.has_value());
-  coupling::CouplingCheckpoint checkpoint;
-  if (cfd) {
-    checkpoint.every =
-        static_cast<std::size_t>(std::lround(sc.checkpoint_every / sc.coupling_step));
-    checkpoint.write = [&](const coupling::CouplingState& state) {
-      write_ship_checkpoint(checkpoint_file, state, sim.floodwater());
-    };
-    if (resume) checkpoint.resume = &*resume;
-  }
+  const coupling::CouplingCheckpoint checkpoint =
+      ship_checkpointing(sc, checkpoint_file, sim.floodwater(), resume ? &*resume : nullptr);
   sim.run(
       [&](const coupling::ShipMotionSample& s) {
         outputs.write(s, wave.elevation(0.0, 0.0, s.t));  // unramped: the phase reference

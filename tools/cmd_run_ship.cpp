@@ -4,9 +4,7 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -23,7 +21,6 @@
 #include "coupling/ship_scenario.hpp"
 #include "tools/cli_args.hpp"
 #include "tools/commands.hpp"
-#include "tools/csv_rows.hpp"
 #include "tools/ship_checkpoint.hpp"
 #include "tools/ship_outputs.hpp"
 #include "tools/vtk_snapshot.hpp"
@@ -82,12 +79,7 @@ int run_ship(const fs::path& case_file, const fs::path& out, const std::vector<s
                        " s, not before time.end = " + std::to_string(scenario.end_time) +
                        " s: nothing to continue (--set time.end=... runs it further)");
     }
-    // The rows to the checkpoint's sample (written with 9 digits: half an output interval
-    // of margin), which the continued run does not write again.
-    const double keep_to = t_start + 0.5 * scenario.output_every;
-    keep_rows_up_to(out / "motions.csv", keep_to);
-    keep_rows_up_to(out / "loads.csv", keep_to);
-    if (fs::exists(out / "flooding.csv")) keep_rows_up_to(out / "flooding.csv", keep_to);
+    keep_ship_rows_up_to(out, t_start, scenario.output_every);
     say("restarting at t = " + std::to_string(t_start) + " s from " + checkpoint_file.string());
   }
   fs::create_directories(out);
@@ -111,16 +103,9 @@ int run_ship(const fs::path& case_file, const fs::path& out, const std::vector<s
   // Checkpoints of a CFD run: every checkpoint_every s (in whole output samples) and at
   // the end; the last one stays when the run stops.
   double last_checkpoint = restart ? t_start : -1.0;
-  coupling::CouplingCheckpoint checkpoint;
-  if (cfd_case) {
-    checkpoint.every =
-        static_cast<std::size_t>(std::lround(scenario.checkpoint_every / scenario.coupling_step));
-    checkpoint.write = [&](const coupling::CouplingState& state) {
-      write_ship_checkpoint(checkpoint_file, state, sim->floodwater());
-      last_checkpoint = static_cast<double>(state.step) * scenario.coupling_step;
-    };
-    if (resume) checkpoint.resume = &*resume;
-  }
+  const coupling::CouplingCheckpoint checkpoint =
+      ship_checkpointing(scenario, checkpoint_file, sim->floodwater(), resume ? &*resume : nullptr,
+                         [&](double t) { last_checkpoint = t; });
 
   const auto wall0 = std::chrono::steady_clock::now();
   auto last = wall0;

@@ -1,6 +1,7 @@
 // checkpoint.bin of a ship run with the cfd floodwater (see ship_checkpoint.hpp).
 #include "tools/ship_checkpoint.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "core/atomic_file.hpp"
+#include "tools/csv_rows.hpp"
 
 namespace seaflood::cli {
 
@@ -73,6 +75,30 @@ coupling::CouplingState read_ship_checkpoint(const std::filesystem::path& path,
     throw std::runtime_error(name + ": truncated (no end tag)");
   }
   return state;
+}
+
+coupling::CouplingCheckpoint ship_checkpointing(const coupling::ShipScenario& scenario,
+                                                const std::filesystem::path& path,
+                                                const coupling::FloodwaterModel& model,
+                                                const coupling::CouplingState* resume,
+                                                std::function<void(double)> written) {
+  coupling::CouplingCheckpoint c;
+  c.every =
+      static_cast<std::size_t>(std::lround(scenario.checkpoint_every / scenario.coupling_step));
+  const double step = scenario.coupling_step;
+  c.write = [path, &model, step, written](const coupling::CouplingState& state) {
+    write_ship_checkpoint(path, state, model);
+    if (written) written(static_cast<double>(state.step) * step);
+  };
+  c.resume = resume;
+  return c;
+}
+
+void keep_ship_rows_up_to(const std::filesystem::path& dir, double t, double output_every) {
+  const double keep_to = t + 0.5 * output_every;
+  keep_rows_up_to(dir / "motions.csv", keep_to);
+  keep_rows_up_to(dir / "loads.csv", keep_to);
+  if (std::filesystem::exists(dir / "flooding.csv")) keep_rows_up_to(dir / "flooding.csv", keep_to);
 }
 
 }  // namespace seaflood::cli

@@ -22,12 +22,10 @@ ShipOutputs::ShipOutputs(const std::filesystem::path& out,
   const auto mode = append ? std::ios::app : std::ios::out;
   motions_.open(out / "motions.csv", mode);
   loads_.open(out / "loads.csv", mode);
+  if (!flooding_columns.empty()) flooding_.open(out / "flooding.csv", mode);
   if (!motions_ || !loads_) throw std::runtime_error("cannot write into " + out.string());
-  if (append) {
-    if (!flooding_columns.empty()) flooding_.open(out / "flooding.csv", mode);
-    for (auto* f : {&motions_, &loads_, &flooding_}) *f << std::setprecision(9);
-    return;
-  }
+  for (auto* f : {&motions_, &loads_, &flooding_}) *f << std::setprecision(9);
+  if (append) return;  // (the headers are there)
   motions_ << "t,sway,heave,roll_deg,pitch_deg,yaw_deg,sway_vel,heave_vel,roll_rate_deg_s,"
               "pitch_rate_deg_s,yaw_rate_deg_s,wave_m\n";
   loads_ << "t";
@@ -38,13 +36,11 @@ ShipOutputs::ShipOutputs(const std::filesystem::path& out,
     }
   }
   loads_ << "\n";
-  if (!flooding_columns.empty()) {
-    flooding_.open(out / "flooding.csv");
+  if (flooding_.is_open()) {
     flooding_ << "t";
     for (const auto& c : flooding_columns) flooding_ << "," << c;
     flooding_ << "\n";
   }
-  for (auto* f : {&motions_, &loads_, &flooding_}) *f << std::setprecision(9);
 }
 
 void ShipOutputs::write(const coupling::ShipMotionSample& s, double wave) {
