@@ -112,6 +112,7 @@ ns::FrameMotion CfdFloodwater::frame_motion(double t) const {
 void CfdFloodwater::make_solver() {
   ns::NsCase c(domain_.grid);
   c.boundaries = domain_.boundaries;
+  c.boundaries.inflow = options_.open_inflow;
   if (domain_.has_sea) {
     // The sea's surface above the grid point (x, y): the ship-axes height z where the earth
     // height Z(x, y, z) = Z_O + R_2 . (p - O) equals the wave's elevation there (linear in

@@ -86,6 +86,11 @@ struct CfdFloodwaterOptions {
   // incompressible air must leave at once through whatever gap is left (5e4 m/s at the
   // damaged prr1-like's opening, docs/validation/cfd-coupling.md).
   ns::AirModel air = ns::AirModel::kIsothermal;
+  // What inflow through the sea box's open sides and top meets (ns/boundary_conditions.hpp):
+  // the sea and the atmosphere are reservoirs at rest. With static pressure a flow through
+  // the sea box, once started, never decays: the damaged prr1-like's decay grew 9 m/s
+  // currents at the box's sides and 38 m/s air at its top (docs/validation/cfd-coupling.md).
+  ns::OpenInflow open_inflow = ns::OpenInflow::kTotalPressure;
 };
 
 class CfdFloodwater final : public FloodwaterModel {

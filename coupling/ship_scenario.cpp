@@ -103,6 +103,10 @@ ShipScenario read_ship_scenario(const std::filesystem::path& file,
         c->fail("air",
                 "unknown air model '" + cfd.air + "' (isothermal | adiabatic | incompressible)");
       }
+      cfd.open_inflow = c->string_or("open_inflow", cfd.open_inflow);
+      if (cfd.open_inflow != "total_pressure" && cfd.open_inflow != "static") {
+        c->fail("open_inflow", "unknown '" + cfd.open_inflow + "' (total_pressure | static)");
+      }
       c->reject_unknown_keys();
     }
     if (f->has("compartments")) s.compartments = f->path("compartments");
@@ -311,7 +315,8 @@ std::string resolved_toml(const ShipScenario& s) {
       << "\"   # cholmod | cg | cg_mg\n"
       << "sea_extent_m = " << s.cfd.sea_extent_m << "   # the sea box around the damage\n"
       << "face_weight = \"" << s.cfd.face_weight << "\"   # level | arithmetic\n"
-      << "air = \"" << s.cfd.air << "\"   # isothermal | adiabatic | incompressible\n";
+      << "air = \"" << s.cfd.air << "\"   # isothermal | adiabatic | incompressible\n"
+      << "open_inflow = \"" << s.cfd.open_inflow << "\"   # total_pressure | static\n";
     if (!s.cfd.compartments.empty()) {
       o << "compartments = ";
       list(s.cfd.compartments, true);

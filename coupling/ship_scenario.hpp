@@ -75,6 +75,9 @@ struct ShipScenario {
     // opening's top corner of the damaged prr1-like blew the CFD decay up at 37 s; as an
     // isothermal gas it cushions (docs/validation/cfd-coupling.md).
     std::string air = "isothermal";
+    // What inflow through the sea box's open sides meets (ns/boundary_conditions.hpp):
+    // "total_pressure" (default: the sea at rest outside) or "static".
+    std::string open_inflow = "total_pressure";
   } cfd;
   double coupling_step = 0.02;  // s, [time] coupling_step (cfd only)
   double vtk_every = 0.0;       // s, [time] vtk_every: CFD snapshots for ParaView (0: none)

@@ -200,6 +200,15 @@ TankScenario read_tank_scenario(const std::filesystem::path& file,
         s.boundaries.level[k] = level;
       }
     }
+    // The pressure that inflow through an open side meets (ns/boundary_conditions.hpp).
+    const auto inflow = b->string_or("open_inflow", "total_pressure");
+    if (inflow == "total_pressure") {
+      s.boundaries.inflow = ns::OpenInflow::kTotalPressure;
+    } else if (inflow == "static") {
+      s.boundaries.inflow = ns::OpenInflow::kStatic;
+    } else {
+      b->fail("open_inflow", "unknown '" + inflow + "' (total_pressure | static)");
+    }
     b->reject_unknown_keys();
   }
   if (!three_d && (ns::is_open(s.boundaries.kind[2]) || ns::is_open(s.boundaries.kind[3]))) {
@@ -721,6 +730,9 @@ std::string resolved_toml(const TankScenario& s) {
       o << kSideKeys[k] << "_level = " << s.boundaries.level[k] << "  # m, still-water level\n";
     }
   }
+  o << "open_inflow = \""
+    << (s.boundaries.inflow == ns::OpenInflow::kStatic ? "static" : "total_pressure")
+    << "\"   # total_pressure | static: what inflow through an open side meets\n";
   for (const auto& w : s.water) {
     o << "\n[[water]]\n"
       << "x = [" << w.lower.x() << ", " << w.upper.x() << "]\n";

@@ -18,6 +18,16 @@ enum class BoundaryKind {
   kHydrostatic,
 };
 
+// The pressure that fluid entering through an open side meets there. kStatic: the side's
+// pressure itself (atmospheric, or the hydrostatic column). kTotalPressure: the outside is a
+// reservoir at rest, so the fluid that enters has lost its dynamic pressure on the way in,
+// p_face = p_side - rho_in u_n^2 / 2 for inflow, p_side for outflow (Bernoulli along the
+// entering streamline; OpenFOAM's totalPressure with pressureInletOutletVelocity, the
+// condition interFoam's atmosphere uses). With static pressure on two open sides a flow
+// through the domain costs nothing: the kinetic energy it brings in is free, so an inviscid
+// through-flow once started never decays (tests/ns/verification_open_inflow.cpp).
+enum class OpenInflow { kStatic, kTotalPressure };
+
 // Sides in the order x-, x+, y-, y+, z-, z+; side(axis, upper) gives the index.
 enum class Side { kXMin = 0, kXMax, kYMin, kYMax, kZMin, kZMax };
 
@@ -34,6 +44,8 @@ struct DomainBoundaries {
   // Still-water level (z, m, in the grid's frame) of each kHydrostatic side; unused (NaN)
   // on the others.
   std::array<double, 6> level;
+  // The pressure inflow meets on every open side.
+  OpenInflow inflow = OpenInflow::kTotalPressure;
 
   DomainBoundaries() { level.fill(std::numeric_limits<double>::quiet_NaN()); }
 

@@ -49,6 +49,9 @@ OpenBoundaryValues::OpenBoundaryValues(const RectilinearGrid& grid,
 void OpenBoundaryValues::build(const RectilinearGrid& grid, const DomainBoundaries& boundaries,
                                const FluidProperties& fluids, const Eigen::Vector3d& gravity,
                                const SeaLevel* sea, double time, const SeaWavePressure* wave) {
+  total_pressure_inflow_ = boundaries.inflow == OpenInflow::kTotalPressure;
+  water_density_ = fluids.water_density;
+  air_density_ = fluids.air_density;
   const int nz = grid.cells(2);
   const double g = -gravity.z();
   const bool oblique = std::hypot(gravity.x(), gravity.y()) > 1e-12 * gravity.norm();

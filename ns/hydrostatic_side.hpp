@@ -82,6 +82,17 @@ class OpenBoundaryValues {
   double inflow_alpha(int axis, int face, bool upper, int k) const {
     return at_face(inflow_alpha_, face_alpha_, axis, face, upper, k);
   }
+  // The Dirichlet pressure the projection puts on the open face for the face velocity u
+  // (along +axis; the last step's): pressure(...) for outflow and, with OpenInflow::kTotalPressure,
+  // that less the dynamic pressure rho_in u^2 / 2 of inflow, rho_in the density of what enters
+  // (boundary_conditions.hpp).
+  double projection_pressure(int axis, int face, bool upper, int k, double u) const {
+    const double p = pressure(axis, face, upper, k);
+    const bool inflow = upper ? u < 0.0 : u > 0.0;
+    if (!total_pressure_inflow_ || !inflow) return p;
+    const double a = inflow_alpha(axis, face, upper, k);
+    return p - 0.5 * (a * water_density_ + (1.0 - a) * air_density_) * u * u;
+  }
   // The same for the face of `side` in cell row k (x and y sides), for monitors.
   double pressure(int side, int k) const { return row(pressure_, side, k); }
   double inflow_alpha(int side, int k) const { return row(inflow_alpha_, side, k); }
@@ -115,6 +126,8 @@ class OpenBoundaryValues {
   // are not open); empty otherwise.
   std::array<Eigen::VectorXd, 3> face_pressure_, face_alpha_;
   std::array<bool, 6> hydrostatic_{};
+  bool total_pressure_inflow_ = false;
+  double water_density_ = 0.0, air_density_ = 0.0;
 };
 
 }  // namespace seaflood::ns

@@ -111,7 +111,8 @@ PressureProjection::PressureProjection(const RectilinearGrid& grid, const FaceTo
 void PressureProjection::assemble(const MixtureProperties& mixture, double dt,
                                   const std::array<Eigen::VectorXd, 3>& velocity,
                                   const OpenBoundaryValues* open, const AirTerms* air,
-                                  const Eigen::VectorXd* old_pressure) {
+                                  const Eigen::VectorXd* old_pressure,
+                                  const std::array<Eigen::VectorXd, 3>* last_velocity) {
   double* values = matrix_.valuePtr();
   std::fill(values, values + matrix_.nonZeros(), 0.0);
   rhs_.setZero();
@@ -137,7 +138,10 @@ void PressureProjection::assemble(const MixtureProperties& mixture, double dt,
   // right-hand side.
   for (SideEntry& s : side_entries_) {
     const FaceEntry& fe = entries_[s.entry];
-    s.pressure = open != nullptr ? open->pressure(fe.axis, fe.face, s.side % 2 == 1, s.row_k) : 0.0;
+    const double u = last_velocity != nullptr ? (*last_velocity)[fe.axis][fe.face] : 0.0;
+    s.pressure = open != nullptr
+                     ? open->projection_pressure(fe.axis, fe.face, s.side % 2 == 1, s.row_k, u)
+                     : 0.0;
     if (s.pressure == 0.0) continue;
     const FaceEntry& e = entries_[s.entry];
     const double coefficient = e.area / (mixture.face_density[e.axis][e.face] * e.distance);
@@ -214,8 +218,9 @@ void PressureProjection::assemble(const MixtureProperties& mixture, double dt,
 void PressureProjection::project(const MixtureProperties& mixture, double dt,
                                  std::array<Eigen::VectorXd, 3>& velocity,
                                  Eigen::VectorXd& pressure, const OpenBoundaryValues* open,
-                                 const AirTerms* air) {
-  assemble(mixture, dt, velocity, open, air, &pressure);
+                                 const AirTerms* air,
+                                 const std::array<Eigen::VectorXd, 3>* last_velocity) {
+  assemble(mixture, dt, velocity, open, air, &pressure, last_velocity);
   for (size_t r = 0; r < cell_of_row_.size(); ++r) solution_[r] = pressure[cell_of_row_[r]];
   solver_->solve(matrix_, rhs_, solution_);
   for (size_t r = 0; r < cell_of_row_.size(); ++r) pressure[cell_of_row_[r]] = solution_[r];

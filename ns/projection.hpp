@@ -68,9 +68,14 @@ class PressureProjection {
   // pressure: cell values (initial guess in, solution out; solid cells 0); with `air` the
   // value in is p^n, which the compressibility term uses. open: the pressure on the open
   // faces (nullptr: p = 0 on all of them). air: nullptr, incompressible and no vents.
+  // last_velocity: u^n, whose inflow through the open faces meets the total pressure
+  // (OpenBoundaryValues::projection_pressure; lagged a step, as u^{n+1} is the unknown);
+  // nullptr: the static pressure on every open face (the initialising projection, whose
+  // "velocity" is an acceleration over 1 s).
   void project(const MixtureProperties& mixture, double dt,
                std::array<Eigen::VectorXd, 3>& velocity, Eigen::VectorXd& pressure,
-               const OpenBoundaryValues* open = nullptr, const AirTerms* air = nullptr);
+               const OpenBoundaryValues* open = nullptr, const AirTerms* air = nullptr,
+               const std::array<Eigen::VectorXd, 3>* last_velocity = nullptr);
 
   const Eigen::SparseMatrix<double>& matrix() const { return matrix_; }
   const Eigen::VectorXd& rhs() const { return rhs_; }
@@ -80,7 +85,8 @@ class PressureProjection {
   void assemble(const MixtureProperties& mixture, double dt,
                 const std::array<Eigen::VectorXd, 3>& velocity,
                 const OpenBoundaryValues* open = nullptr, const AirTerms* air = nullptr,
-                const Eigen::VectorXd* old_pressure = nullptr);
+                const Eigen::VectorXd* old_pressure = nullptr,
+                const std::array<Eigen::VectorXd, 3>* last_velocity = nullptr);
   // The outflow Q of each vent of the last project() (m^3/s, in AirTerms::vents' order;
   // negative: air drawn in); empty without vents.
   const std::vector<double>& vent_flows() const { return vent_flows_; }

@@ -267,7 +267,8 @@ void Solver::step(double max_step) {
                     case_.frame_origin, dt, predicted_);
   // 5. Projection: p^{n+1} and a divergence-free u^{n+1} (with compressible air, the
   // divergence that the air's compression and the vents' outflow give).
-  projection_.project(mixture_, dt, predicted_, fields_.pressure, &open_values_, air_terms());
+  projection_.project(mixture_, dt, predicted_, fields_.pressure, &open_values_, air_terms(),
+                      &fields_.velocity);
   std::swap(fields_.velocity, predicted_);
 
   time_ += dt;

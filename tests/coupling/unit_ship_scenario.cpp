@@ -101,3 +101,19 @@ TEST(ShipScenario, AllShippedShipCasesReadAndTheCfdTwinsMatch) {
   EXPECT_GE(ships, 8);
   EXPECT_GE(twins, 3);
 }
+
+// The CFD's open-side inflow condition: total pressure unless set, "static" read, anything
+// else refused by key.
+TEST(ShipScenario, CfdOpenInflowReadsAndRefusesByKey) {
+  const fs::path cfd = fs::path(SEAFLOOD_SOURCE_DIR) / "scenarios/prr1-like-damaged-decay-cfd.toml";
+  EXPECT_EQ(read_ship_scenario(cfd).cfd.open_inflow, "total_pressure");
+  EXPECT_EQ(read_ship_scenario(cfd, {"floodwater.cfd.open_inflow=\"static\""}).cfd.open_inflow,
+            "static");
+  try {
+    read_ship_scenario(cfd, {"floodwater.cfd.open_inflow=\"dynamic\""});
+    ADD_FAILURE() << "an unknown open_inflow was accepted";
+  } catch (const seaflood::core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("floodwater.cfd.open_inflow"), std::string::npos)
+        << e.what();
+  }
+}

@@ -149,6 +149,15 @@ TEST(TankScenario, OpenSideSchemeAndLoadMonitorsReadAndEvaluate) {
   EXPECT_DOUBLE_EQ(s.boundaries.level[1], 0.5);
   EXPECT_EQ(s.vof_scheme, seaflood::ns::CicsamAdvection::FaceScheme::kHric);
   EXPECT_EQ(s.vof_time, seaflood::ns::CicsamAdvection::TimeScheme::kExplicit);  // the default
+  EXPECT_EQ(s.boundaries.inflow, seaflood::ns::OpenInflow::kTotalPressure);     // the default
+  {
+    std::string st = kOpenSide;
+    st.replace(st.find("x_max_level = 0.5"), 17, "x_max_level = 0.5\nopen_inflow = \"static\"");
+    const auto c = read_tank_scenario(write_case("static.toml", st));
+    EXPECT_EQ(c.ns_case().boundaries.inflow, seaflood::ns::OpenInflow::kStatic);
+    const auto r = read_tank_scenario(write_case("static-resolved.toml", resolved_toml(c)));
+    EXPECT_EQ(r.boundaries.inflow, seaflood::ns::OpenInflow::kStatic);
+  }
   {
     std::string cn = kOpenSide;
     cn.replace(cn.find("vof_scheme = \"hric\""), 19, "vof_time = \"crank_nicolson\"");
@@ -199,6 +208,8 @@ TEST(TankScenario, OpenSideBadInputNamesFileLineKey) {
   expect_error(with("x_max = \"hydrostatic\"", "x_max = \"no_slip\""), 8, "boundaries.x_max_level");
   expect_error(with("x_max_level = 0.5", "x_max_level = 1.5"), 8, "boundaries.x_max_level");
   expect_error(with("z_max = \"atmosphere\"", "z_max = \"hydrostatic\""), 9, "boundaries.z_max");
+  expect_error(with("x_max_level = 0.5", "x_max_level = 0.5\nopen_inflow = \"dynamic\""), 9,
+               "boundaries.open_inflow");
   expect_error(with("side = \"x_max\"", "side = \"z_min\""), 31, "monitor.side");
   expect_error(with("about = [0.0, 0.0]", "about = [0.0, 0.0, 0.0]"), 24, "monitor.about");
   expect_error(with("kind = \"water\"", "kind = \"waters\""), 27, "monitor.kind");
