@@ -16,37 +16,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <map>
-#include <sstream>
 #include <string>
-#include <vector>
 
+#include "tests/csv_table.hpp"
 #include "tests/scratch_dir.hpp"
 
 namespace {
-
-struct Table {
-  std::map<std::string, int> column;
-  std::vector<std::vector<double>> rows;
-  double at(std::size_t row, const std::string& name) const { return rows[row][column.at(name)]; }
-};
-
-Table read_csv(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  Table table;
-  std::string line, cell;
-  std::getline(in, line);
-  std::istringstream header(line);
-  for (int k = 0; std::getline(header, cell, ','); ++k) table.column[cell] = k;
-  while (std::getline(in, line)) {
-    std::istringstream row(line);
-    std::vector<double> values;
-    while (std::getline(row, cell, ',')) values.push_back(std::stod(cell));
-    table.rows.push_back(values);
-  }
-  return table;
-}
 
 TEST(Flooding2dCompartment, FillsToTheOutsideLevelWithTheVolumeThatFlowedIn) {
   const auto out = seaflood::test::scratch_dir();
@@ -59,7 +34,7 @@ TEST(Flooding2dCompartment, FillsToTheOutsideLevelWithTheVolumeThatFlowedIn) {
       " --set output.vtk_every=0 --set output.checkpoint_every=0 > " +
       (out.string() + ".log") + " 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  const Table m = read_csv(out / "monitors.csv");
+  const auto m = seaflood::test::read_csv_table(out / "monitors.csv");
   ASSERT_GT(m.rows.size(), 1000u);
   const std::size_t last = m.rows.size() - 1;
   const double cell = 0.025, level_out = 0.5, b = 0.025, g = 9.81;
