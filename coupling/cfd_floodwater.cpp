@@ -388,7 +388,8 @@ void CfdFloodwater::update_load() {
     volumes_[c] = w.volume;
     if (w.volume > 0.0) mass_ += point_mass_matrix(rho * w.volume, frame.arm(w.centroid));
   }
-  dynamic_ = cfd_load_ + mass_ * k.a - flat_water_load(k.x);
+  flat_felt_ = flat_water_load(k.x);
+  dynamic_ = cfd_load_ + mass_ * k.a - flat_felt_;
 
   // Opening flows: the water through each opening's faces, u A times the upwind cell's
   // alpha (air passes as well: through a side damage spanning the surface water leaves
@@ -427,6 +428,12 @@ FloodwaterLoads CfdFloodwater::loads(double, const seakeeping::Vector5d& x,
 
 std::vector<std::string> CfdFloodwater::output_columns() const {
   auto cols = flooding_columns(compartments_);
+  const char* dofs[] = {"sway", "heave", "roll", "pitch", "yaw"};
+  for (int d = 0; d < seakeeping::kDofs; ++d) {
+    const std::string unit = d < 2 ? "_N" : "_Nm";
+    cols.push_back(std::string("floodwater.") + dofs[d] + "_hydrostatic" + unit);
+    cols.push_back(std::string("floodwater.") + dofs[d] + "_dynamic" + unit);
+  }
   cols.push_back("cfd.steps");
   return cols;
 }
@@ -460,6 +467,10 @@ std::vector<double> CfdFloodwater::outputs(double, const seakeeping::Vector5d& x
   for (std::size_t o = 0; o < compartments_.openings.size(); ++o) {
     out.push_back(opening_flow_[o]);
     out.push_back(opening_volume_[o]);
+  }
+  for (int d = 0; d < seakeeping::kDofs; ++d) {
+    out.push_back(flat_felt_[d]);
+    out.push_back(cfd_load_[d] - flat_felt_[d]);
   }
   out.push_back(static_cast<double>(solver_->step_count()));
   return out;

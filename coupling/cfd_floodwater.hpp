@@ -114,7 +114,12 @@ class CfdFloodwater final : public FloodwaterModel {
   // volume, mass, level (of the flat surface holding that volume, as the quasi-static
   // model reports it), centroid; per opening its volume flow (positive into the first-named space)
   // and its integral (the water through it: each face's volume flux times its upwind cell's alpha).
-  // Then cfd.steps (NS steps so far).
+  // Then the floodwater's pressure load on the compartments (Eqs. 6.22-6.23, generalised about
+  // O as loads.csv, of the last coupling step) split as thesis Sec. 9.3.2 does: per DOF
+  // "floodwater.<dof>_hydrostatic_<unit>", the weight of the same volumes with flat level
+  // surfaces (the quasi-static model's load), and "floodwater.<dof>_dynamic_<unit>", the
+  // rest (sloshing, impacts, the water's inertia); N for sway and heave, N m for roll, pitch
+  // and yaw. Then cfd.steps (NS steps so far).
   std::vector<std::string> output_columns() const override;
   std::vector<double> outputs(double t, const seakeeping::Vector5d& x,
                               Eigen::Ref<const Eigen::VectorXd> s) override;
@@ -149,8 +154,9 @@ class CfdFloodwater final : public FloodwaterModel {
   double t0_ = 0.0, t1_ = 0.0;
   ShipKinematics k0_, k1_;
   seakeeping::Vector5d cfd_load_ = seakeeping::Vector5d::Zero();
-  seakeeping::Matrix5d mass_ = seakeeping::Matrix5d::Zero();     // M_w of the last step
-  seakeeping::Vector5d dynamic_ = seakeeping::Vector5d::Zero();  // the exchanged remainder
+  seakeeping::Matrix5d mass_ = seakeeping::Matrix5d::Zero();       // M_w of the last step
+  seakeeping::Vector5d dynamic_ = seakeeping::Vector5d::Zero();    // the exchanged remainder
+  seakeeping::Vector5d flat_felt_ = seakeeping::Vector5d::Zero();  // flat_water_load, felt pose
   std::vector<double> volumes_;                  // m^3 per compartment at the last coupling time
   std::vector<double> opening_volume_;           // m^3 passed so far, per opening of the file
   std::vector<double> opening_flow_;             // m^3/s at the last coupling time

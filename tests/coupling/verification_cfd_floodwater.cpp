@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <numbers>
 #include <optional>
 
@@ -71,7 +72,10 @@ struct HeaveRun {
   double mean = 0.0;                          // m, the oscillation's centre
 };
 
-HeaveRun heave_decay(double water_fraction) {
+// probe (optional): called with each output sample and the model.
+HeaveRun heave_decay(
+    double water_fraction, double periods = 6.0,
+    const std::function<void(const ShipMotionSample&, const CfdFloodwater&)>& probe = {}) {
   HeavyTank tank(water_fraction);
   const HydroDatabase db = heave_database(tank.hull);
   CfdFloodwaterOptions o;
@@ -100,7 +104,8 @@ HeaveRun heave_decay(double water_fraction) {
   const double period = 2.0 * std::numbers::pi / out.omega_frozen;
   std::vector<double> t, z;
   double z_min = 0.0, z_max = 0.0;
-  sm.run(init, 6.0 * period, 0.01, [&](const ShipMotionSample& s) {
+  sm.run(init, periods * period, 0.01, [&](const ShipMotionSample& s) {
+    if (probe) probe(s, cfd);
     t.push_back(s.t);
     z.push_back(s.x(Heave));
     z_min = std::min(z_min, s.x(Heave));
@@ -142,6 +147,48 @@ TEST(CfdFloodwater, HeavyTankHeaveHasTheFrozenWaterFrequency) {
     EXPECT_NEAR(r.max_amplitude, 0.02, 5e-4) << "fraction " << fraction;
     EXPECT_LT(std::abs(r.mean), 1e-3) << "fraction " << fraction;
   }
+}
+
+// The hydrostatic/dynamic split of the floodwater's load in flooding.csv (thesis Sec. 9.3.2).
+// In the heaving box tank the water moves as a solid, its pressure is rho (g + z'') d, so
+// the load is the flat water's weight -m_w g (hydrostatic) plus -m_w z'' (dynamic). The
+// hydrostatic part must be the weight of the grid's water, which the model starts at the
+// given volume (measured: equal to 1e-5; 0.5% tolerance). The dynamic part is fitted as
+// -k m_w z'' over two periods: k = 1 within 3% (measured 1.0024). The load is that of the
+// last coupling step (0.01 s of a 2 s period, a phase lag of 2%), and the surface cells put
+// the weight 0.13% low. A split that left the inertia in the hydrostatic part, or the
+// weight in the dynamic one, misses by 100% or more.
+TEST(CfdFloodwater, HeavingTankLoadSplitsIntoTheWeightAndTheWatersInertia) {
+  const double fraction = 0.5;
+  const HeavyTank tank(fraction);
+  const double water_mass = tank.water_mass, g = tank.hull.gravity;
+  double sum_da = 0.0, sum_aa = 0.0, worst_weight = 0.0;
+  int heave_h = -1, heave_d = -1;
+  const HeaveRun r =
+      heave_decay(fraction, 2.0, [&](const ShipMotionSample& s, const CfdFloodwater& cfd) {
+        if (heave_h < 0) {
+          const auto cols = cfd.output_columns();
+          for (int k = 0; k < static_cast<int>(cols.size()); ++k) {
+            if (cols[k] == "floodwater.heave_hydrostatic_N") heave_h = k;
+            if (cols[k] == "floodwater.heave_dynamic_N") heave_d = k;
+          }
+          ASSERT_GE(heave_h, 0);
+          ASSERT_GE(heave_d, 0);
+        }
+        worst_weight =
+            std::max(worst_weight, std::abs(s.floodwater[heave_h] / (-water_mass * g) - 1));
+        if (s.t < 0.05) return;  // (the first coupling steps: the acceleration still unknown)
+        const double inertia = -water_mass * s.a(Heave);
+        sum_da += s.floodwater[heave_d] * inertia;
+        sum_aa += inertia * inertia;
+      });
+  const double k = sum_da / sum_aa;
+  std::printf(
+      "heaving tank: hydrostatic heave within %.3f%% of -m_w g; dynamic = %.4f (-m_w z'')\n",
+      100.0 * worst_weight, k);
+  EXPECT_LT(worst_weight, 5e-3);
+  EXPECT_NEAR(k, 1.0, 0.03);
+  EXPECT_GT(r.max_amplitude, 0.01);  // it did heave
 }
 
 namespace {
