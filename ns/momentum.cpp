@@ -145,7 +145,11 @@ void MomentumPredictor::predict(const std::array<Eigen::VectorXd, 3>& velocity,
               const bool inside = jn >= 0 && jn < nb;
               const bool usable =
                   inside && !plate && faces_.kind(a, f + dir * fb) == FaceKind::kInterior;
-              const double u_n = usable ? u[f + dir * fb] : u0;
+              // Beyond a solid cell's or a plate's face normal to a (a convex corner of a
+              // wall: the fluid that passes the corner along b comes from beside that face)
+              // the a-velocity is the wall's, 0; zero-gradient only beyond the domain.
+              const bool wall_beside = inside && !plate && !usable;
+              const double u_n = usable ? u[f + dir * fb] : wall_beside ? 0.0 : u0;
               const int jnn = jb + 2 * dir;
               const bool usable2 = usable && jnn >= 0 && jnn < nb && !plate_beside(jn, dir) &&
                                    faces_.kind(a, f + 2 * dir * fb) == FaceKind::kInterior;

@@ -5,12 +5,13 @@
 // issue 5 asks of the case: the water that entered equals the integral of the opening's flow
 // monitor within 0.5%, and the final inside level equals the outside one within one cell,
 // here the piezometric level of the floodwater (z + p / (rho g) in DB2). Its free surface in
-// R22 stands higher (measured 0.597 m against 0.5 m): the jet churns air into R21 and R22
+// R22 stands higher (measured 0.606 m against 0.5 m): the jet churns air into R21 and R22
 // and the single-fluid VOF model keeps the smeared mixture (alpha ~ 0.7) as a lighter
 // fluid that never de-aerates (docs/validation/flooding-vof.md); that is printed, not
 // asserted. The discharge coefficient is printed with a sanity band only: one cell across
-// the slot cannot contract the jet (flooding-vof.md has it on finer grids against the
-// free-streamline pi / (pi + 2)).
+// the slot barely resolves the jet's contraction; a second test checks it on the case's own
+// grid, 3 cells across (flooding-vof.md has it on finer grids against the free-streamline
+// pi / (pi + 2)).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,21 +24,45 @@
 
 namespace {
 
-TEST(Flooding2dCompartment, FillsToTheOutsideLevelWithTheVolumeThatFlowedIn) {
+constexpr double kLevelOut = 0.5, kSlot = 0.025, kGravity = 9.81;
+
+// Runs the shipped case on nx x nz cells to `end` s with monitors every `every` s.
+seaflood::test::CsvTable run_case(const std::string& cells, double end, double every) {
   const auto out = seaflood::test::scratch_dir();
   std::filesystem::remove_all(out);
+  const std::string command = std::string(SEAFLOOD_CLI) + " run " + SEAFLOOD_SOURCE_DIR +
+                              "/scenarios/flooding-2d-compartment.toml --out " + out.string() +
+                              " --set domain.cells=" + cells +
+                              " --set time.end=" + std::to_string(end) +
+                              " --set output.every=" + std::to_string(every) +
+                              " --set output.vtk_every=0 --set output.checkpoint_every=0 > " +
+                              (out.string() + ".log") + " 2>&1";
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  return seaflood::test::read_csv_table(out / "monitors.csv");
+}
+
+// The discharge coefficient while the jet is free (0.2-1.0 s: DB2's pool is still shallow,
+// so the head across the opening is the outside level less the pool's surface): Cd = Q / (b
+// sqrt(2 g dH)) averaged over the samples.
+double free_jet_discharge_coefficient(const seaflood::test::CsvTable& m) {
+  double sum = 0.0;
+  int count = 0;
+  for (std::size_t r = 0; r < m.rows.size(); ++r) {
+    const double t = m.at(r, "t");
+    if (t < 0.2 || t > 1.0) continue;
+    const double pool = 0.025 + m.at(r, "db2.volume") / 0.75;
+    sum += m.at(r, "opening.qw") / (kSlot * std::sqrt(2.0 * kGravity * (kLevelOut - pool)));
+    ++count;
+  }
+  return count > 0 ? sum / count : std::nan("");
+}
+
+TEST(Flooding2dCompartment, FillsToTheOutsideLevelWithTheVolumeThatFlowedIn) {
   // Monitors every 2 ms (= the case's max_step, so about every step) for the flow integral.
-  const std::string command =
-      std::string(SEAFLOOD_CLI) + " run " + SEAFLOOD_SOURCE_DIR +
-      "/scenarios/flooding-2d-compartment.toml --out " + out.string() +
-      " --set domain.cells=[48,40] --set time.end=12 --set output.every=0.002"
-      " --set output.vtk_every=0 --set output.checkpoint_every=0 > " +
-      (out.string() + ".log") + " 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  const auto m = seaflood::test::read_csv_table(out / "monitors.csv");
+  const auto m = run_case("[48,40]", 12.0, 0.002);
   ASSERT_GT(m.rows.size(), 1000u);
   const std::size_t last = m.rows.size() - 1;
-  const double cell = 0.025, level_out = 0.5, b = 0.025, g = 9.81;
+  const double cell = 0.025, level_out = kLevelOut, g = kGravity;
 
   // (a) Volume balance: the floodwater (above the bottom plate's inner face) against the
   // trapezoidal integral of the opening's water flow, plus the top's over the hull (water
@@ -63,26 +88,31 @@ TEST(Flooding2dCompartment, FillsToTheOutsideLevelWithTheVolumeThatFlowedIn) {
   EXPECT_NEAR(m.at(last, "H_out"), level_out + 0.2, cell);
   const double level_in = m.at(last, "H_in") + 0.15;
 
-  // (c) The discharge coefficient while the jet is free (0.2-1.0 s: DB2's pool is still
-  // shallow, so the head across the opening is the outside level less the pool's surface):
-  // Cd = Q / (b sqrt(2 g dH)) averaged over the samples. A sanity band only on this grid
-  // (measured 0.98: a one-cell slot passes the full width).
-  double sum = 0.0;
-  int count = 0;
-  for (std::size_t r = 0; r <= last; ++r) {
-    const double t = m.at(r, "t");
-    if (t < 0.2 || t > 1.0) continue;
-    const double pool = 0.025 + m.at(r, "db2.volume") / 0.75;
-    sum += m.at(r, "opening.qw") / (b * std::sqrt(2.0 * g * (level_out - pool)));
-    ++count;
-  }
-  const double cd = sum / count;
+  // (c) The discharge coefficient of the free jet: a sanity band only on this grid, one cell
+  // across the slot (measured 0.73).
+  const double cd = free_jet_discharge_coefficient(m);
   std::printf(
       "coarse grid (25 mm): gained %.5f m^2, flow integral %.5f (%.3f%%), piezometric "
       "level %.4f m, free surface %.4f m, Cd %.3f (free-streamline pi/(pi+2) = 0.611)\n",
       gained, entered, 100.0 * (entered - gained) / gained, piezometric, level_in, cd);
   EXPECT_GT(cd, 0.5);
   EXPECT_LT(cd, 1.2);
+}
+
+// The jet contracts at the slot's sharp entry. The case's own grid (8.33 mm, 3 cells across
+// the 25 mm slot in the 25 mm bottom plate, L/b = 1), 1 s. A sharp-edged entrance contracts a
+// jet to 0.61 of its width (the free-streamline pi / (pi + 2)); in a slot as deep as it is
+// wide the jet partly reattaches (short-tube coefficients 0.7-0.8), so 0.6-0.85. Measured
+// 0.75. Before the corner fix of the momentum advection (ns/momentum.cpp: the fluid that
+// passes a wall's convex corner carries the wall's velocity, 0, not the face's own), the
+// flow turned the corner without separating and this case gave 0.92, and a slot 20 cells
+// across in a 5 mm plate 0.94 (docs/validation/flooding-vof.md).
+TEST(Flooding2dCompartment, TheJetContractsAtTheSlotsSharpEntry) {
+  const auto m = run_case("[144,120]", 1.0, 0.005);
+  const double cd = free_jet_discharge_coefficient(m);
+  std::printf("case grid (8.33 mm, 3 cells across the slot): Cd %.3f over 0.2-1.0 s\n", cd);
+  EXPECT_GT(cd, 0.6);
+  EXPECT_LT(cd, 0.85);
 }
 
 }  // namespace
