@@ -73,7 +73,7 @@ TEST(ChoCompartment, SimplifiedModelFillsInAboutFourSecondsAsTheQuasiStaticModel
   // monitor weights each face's flux with its donor cell's alpha, which is the transport's
   // own flux only where the faces carry one fluid; here the free surface crosses the damage,
   // and with 6 rows of cells over its height the interface row's share is large: measured
-  // +2.5% on this grid, +0.41% on the case's grid (17 cells across the damage, 10 up: the
+  // +2.3% on this grid, +0.47% on the case's grid (17 cells across the damage, 10 up: the
   // issue's 0.5%). 3% here: a flux or a volume off by a fraction of a cell row fails it.
   double entered = 0.0;
   for (std::size_t r = 1; r <= last; ++r) {
@@ -83,7 +83,7 @@ TEST(ChoCompartment, SimplifiedModelFillsInAboutFourSecondsAsTheQuasiStaticModel
   const double gained = m.at(last, "flood.volume");
   EXPECT_NEAR(entered, gained, 0.03 * gained);
 
-  // (b) The thesis: almost full after 4 s (95% here; measured 98%), and at the end the
+  // (b) The thesis: almost full after 4 s (95% here; measured 97.3%), and at the end the
   // inside level is the outside one within a cell.
   auto volume_at = [&](double t) {
     std::size_t r = 0;
@@ -94,9 +94,9 @@ TEST(ChoCompartment, SimplifiedModelFillsInAboutFourSecondsAsTheQuasiStaticModel
   EXPECT_NEAR(gained / kArea, kDraft, cell);
 
   // (c) The fill curve against the quasi-static one, every 0.5 s: within 10% of the full
-  // volume. The two models differ in the transient (the jet crosses the compartment and
-  // piles up at the far wall before the surface settles), which the band allows; a solver
-  // passing 1.5 times the orifice's flow (Cd 0.93, the solid-walled slot of
+  // volume (measured: at most 6.4%, at 3 s). The two models differ in the transient (the jet
+  // crosses the compartment and piles up at the far wall before the surface settles), which the
+  // band allows; a solver passing 1.5 times the orifice's flow (Cd 0.93, the solid-walled slot of
   // flooding-vof.md) would stand 19% above at 1 s.
   double largest = 0.0;
   for (double t = 0.5; t <= 6.0 + 1e-9; t += 0.5) {
