@@ -2,6 +2,7 @@
 #include "coupling/ns_domain.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -11,23 +12,55 @@
 namespace seaflood::coupling {
 
 Eigen::VectorXd axis_nodes(double lo, double hi, std::vector<double> planes, double cell,
-                           double min_gap) {
+                           double min_gap, const AxisRefinement& refinement) {
+  const bool refined = refinement.fine > 0.0 && refinement.fine < cell && !refinement.zones.empty();
+  auto target = [&](double x) {
+    if (!refined) return cell;
+    double d = std::numeric_limits<double>::infinity();
+    for (const auto& [from, to] : refinement.zones) {
+      d = std::min(d, x < from ? from - x : x > to ? x - to : 0.0);
+    }
+    return std::min(cell, refinement.fine + (refinement.expansion - 1.0) * d);
+  };
   planes.push_back(lo);
   planes.push_back(hi);
   std::sort(planes.begin(), planes.end());
-  // Keep the planes inside [lo, hi], dropping any closer than min_gap to the one kept before
-  // (the ends always kept: a plane near an end merges into it).
+  // Keep the planes inside [lo, hi], dropping any closer than the local gap to the one kept
+  // before (the ends always kept: a plane near an end merges into it).
   std::vector<double> kept{lo};
   for (double p : planes) {
     if (p <= lo || p >= hi) continue;
-    if (p - kept.back() >= min_gap && hi - p >= min_gap) kept.push_back(p);
+    const double gap = min_gap * target(p) / cell;
+    if (p - kept.back() >= gap && hi - p >= gap) kept.push_back(p);
   }
   kept.push_back(hi);
   std::vector<double> nodes{lo};
   for (std::size_t k = 1; k < kept.size(); ++k) {
-    const double length = kept[k] - kept[k - 1];
-    const int n = std::max(1, static_cast<int>(std::ceil(length / cell - 1e-9)));
-    for (int c = 1; c <= n; ++c) nodes.push_back(kept[k - 1] + length * c / n);
+    const double a = kept[k - 1], length = kept[k] - a;
+    if (!refined) {
+      const int n = std::max(1, static_cast<int>(std::ceil(length / cell - 1e-9)));
+      for (int c = 1; c <= n; ++c) nodes.push_back(a + length * c / n);
+      continue;
+    }
+    // The number of target widths in the interval, I = integral of dx / target (trapezoids
+    // on samples a twentieth of the fine width apart), rounded up to whole cells; the nodes
+    // where the running integral reaches c I / n.
+    const int m = std::max(64, static_cast<int>(std::ceil(20.0 * length / refinement.fine)));
+    std::vector<double> running(static_cast<std::size_t>(m) + 1, 0.0);
+    for (int s = 1; s <= m; ++s) {
+      const double x0 = a + length * (s - 1) / m, x1 = a + length * s / m;
+      running[s] = running[s - 1] + 0.5 * (x1 - x0) * (1.0 / target(x0) + 1.0 / target(x1));
+    }
+    const double total = running.back();
+    const int n = std::max(1, static_cast<int>(std::ceil(total - 1e-6)));
+    int s = 1;
+    for (int c = 1; c < n; ++c) {
+      const double want = total * c / n;
+      while (running[s] < want) ++s;
+      const double f = (want - running[s - 1]) / (running[s] - running[s - 1]);
+      nodes.push_back(a + length * (s - 1 + f) / m);
+    }
+    nodes.push_back(kept[k]);
   }
   nodes.back() = hi;
   return Eigen::Map<const Eigen::VectorXd>(nodes.data(), static_cast<Eigen::Index>(nodes.size()));
@@ -40,15 +73,17 @@ namespace {
 // a horizontal one width along x and height along y; a circle its diameter.
 // in_plane: the distance along the normal does not count (an opening to the sea through a
 // staircase shell: its faces normal to the opening wherever the steps are).
+// The in-plane axes of an opening: its width along the first, its height along the second.
+std::array<int, 2> in_plane_axes(const Opening& o) {
+  if (o.kind == OpeningKind::kVertical) return {o.normal_axis == 0 ? 1 : 0, 2};
+  return {0, 1};
+}
+
 bool opening_covers(const Opening& o, int axis, const Eigen::Vector3d& c, double half_cell,
                     bool in_plane = false) {
   if (axis != o.normal_axis) return false;
   if (!in_plane && std::abs(c[o.normal_axis] - o.centre[o.normal_axis]) > half_cell) return false;
-  int u = 0, v = 1;  // in-plane axes (width along u, height along v)
-  if (o.kind == OpeningKind::kVertical) {
-    u = o.normal_axis == 0 ? 1 : 0;
-    v = 2;
-  }
+  const auto [u, v] = in_plane_axes(o);
   const double du = c[u] - o.centre[u], dv = c[v] - o.centre[v];
   if (o.circular) {
     const double r = 0.5 * o.width;
@@ -119,10 +154,46 @@ NsDomain build_ns_domain(const Compartments& compartments, const NsDomainOptions
       planes[a].push_back(options.sea->max[a]);
     }
   }
+  // Local refinement: the open openings of the domain (internal ones between included
+  // compartments, those to the sea when there is a sea box) on nodes and fine cells.
+  std::array<AxisRefinement, 3> refine;
+  if (options.opening_cell > 0.0 && options.opening_cell < options.cell) {
+    if (!(options.expansion > 1.0 && options.expansion <= 2.0)) {
+      throw std::invalid_argument("NS domain: the expansion ratio must be in (1, 2]");
+    }
+    for (auto& r : refine) {
+      r.fine = options.opening_cell;
+      r.expansion = options.expansion;
+    }
+    auto in_domain = [&](int c) {
+      return c < 0 ? options.sea.has_value() : std::count(included.begin(), included.end(), c) > 0;
+    };
+    for (const Opening& op : compartments.openings) {
+      if (!op.open || !in_domain(op.compartment[0]) || !in_domain(op.compartment[1])) continue;
+      // A fine cell on each side of the opening's plate (a zone of zero width would leave
+      // the cells beside it a tenth wider: they average the growing target).
+      const double n = op.centre[op.normal_axis], f = options.opening_cell;
+      refine[op.normal_axis].zones.emplace_back(n - f, n + f);
+      const auto [u, v] = in_plane_axes(op);
+      const double half[2] = {0.5 * op.width, 0.5 * (op.circular ? op.width : op.height)};
+      const int axes[2] = {u, v};
+      for (int q = 0; q < 2; ++q) {
+        const double from = op.centre[axes[q]] - half[q], to = op.centre[axes[q]] + half[q];
+        refine[axes[q]].zones.emplace_back(from, to);
+        planes[axes[q]].push_back(from);
+        planes[axes[q]].push_back(to);
+      }
+    }
+    if (options.refine_level_z) {
+      const double z = *options.refine_level_z, f = options.opening_cell;
+      refine[2].zones.emplace_back(z - f, z + f);
+    }
+  }
   const double gap = options.merge_fraction * options.cell;
-  NsDomain d(ns::RectilinearGrid(axis_nodes(lo.x(), hi.x(), planes[0], options.cell, gap),
-                                 axis_nodes(lo.y(), hi.y(), planes[1], options.cell, gap),
-                                 axis_nodes(lo.z(), hi.z(), planes[2], options.cell, gap)));
+  NsDomain d(
+      ns::RectilinearGrid(axis_nodes(lo.x(), hi.x(), planes[0], options.cell, gap, refine[0]),
+                          axis_nodes(lo.y(), hi.y(), planes[1], options.cell, gap, refine[1]),
+                          axis_nodes(lo.z(), hi.z(), planes[2], options.cell, gap, refine[2])));
   d.included = included;
   ns::RectilinearGrid& g = d.grid;
 

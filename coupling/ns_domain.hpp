@@ -16,14 +16,23 @@ namespace seaflood::coupling {
 
 // How the grid is laid out. Each axis gets a node on every plane where a compartment ends
 // (its least and greatest coordinate: decks, bulkheads, the ends of a prism), planes closer
-// than merge_fraction * cell merged into one (so no sliver cells hold the time step down),
-// and each interval between two planes is divided into equal cells no wider than `cell`.
-// A compartment's walls then lie on grid planes where they are axis-aligned; an inclined
-// shell (a prism's bilge) is a staircase of whole cells, each cell belonging to the
+// than merge_fraction * the local cell merged into one (so no sliver cells hold the time
+// step down), and each interval between two planes is divided into cells no wider than
+// `cell`. A compartment's walls then lie on grid planes where they are axis-aligned; an
+// inclined shell (a prism's bilge) is a staircase of whole cells, each cell belonging to the
 // compartment that holds its centre.
+//
+// Local refinement (issue 5; the thesis meshes its openings and the free surface at 0.01 m
+// and grades away by about 1.2, Secs. 8.3-8.4): with opening_cell below cell, every open
+// opening of the domain gets nodes on its edges and cells no wider than opening_cell over
+// its extent and across its plate, growing away from it by `expansion` per cell up to
+// `cell`; so does the sea's calm surface (refine_level_z) when given.
 struct NsDomainOptions {
   double cell = 0.4;  // m, the largest cell width
   double merge_fraction = 0.5;
+  double opening_cell = 0.0;  // m; 0 (or >= cell): no refinement
+  double expansion = 1.2;     // width ratio of neighbouring cells away from a refined zone
+  std::optional<double> refine_level_z;  // m, a level refined like an opening (the sea's)
   // Compartments to include, by name; empty: all of the file's.
   std::vector<std::string> compartments;
   // The sea around the damage (thesis Fig. 6.1): a box in ship axes whose cells outside
@@ -81,9 +90,20 @@ struct NsDomain {
 NsDomain build_ns_domain(const Compartments& compartments, const NsDomainOptions& options);
 bool inside_hull(const seakeeping::Hull& hull, const Eigen::Vector3d& point);
 
+// Refinement along one axis: the target width at x is min(cell, fine + (expansion - 1) d),
+// d the distance from x to the nearest zone, which is the width of cells growing
+// geometrically by `expansion` from `fine` at the zone. fine = 0 or no zone: uniform.
+struct AxisRefinement {
+  double fine = 0.0;  // m
+  double expansion = 1.2;
+  std::vector<std::pair<double, double>> zones;  // [from, to] (from == to: a plane), m
+};
+
 // Node coordinates on [lo, hi] through every plane of `planes` inside it (merged when
-// closer than min_gap), each interval cut into equal cells no wider than cell.
+// closer than min_gap, scaled by the local target width over cell), each interval cut into
+// cells no wider than the target width: equal cells without refinement; with it, nodes at
+// equal steps of the integral of 1 / target width (so cells follow the target's grading).
 Eigen::VectorXd axis_nodes(double lo, double hi, std::vector<double> planes, double cell,
-                           double min_gap);
+                           double min_gap, const AxisRefinement& refinement = {});
 
 }  // namespace seaflood::coupling

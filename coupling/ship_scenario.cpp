@@ -84,6 +84,16 @@ ShipScenario read_ship_scenario(const std::filesystem::path& file,
     if (const auto c = f->optional_table("cfd")) {
       auto& cfd = s.cfd;
       cfd.cell_m = c->positive_or("cell_m", cfd.cell_m);
+      if (c->has("opening_cell_m")) {
+        cfd.opening_cell_m = c->positive_or("opening_cell_m", cfd.cell_m);
+        if (cfd.opening_cell_m > cfd.cell_m) {
+          c->fail("opening_cell_m", "the cell width at the openings is at most cell_m");
+        }
+      }
+      cfd.expansion = c->positive_or("expansion", cfd.expansion);
+      if (!(cfd.expansion > 1.0 && cfd.expansion <= 2.0)) {
+        c->fail("expansion", "a width ratio of neighbouring cells above 1, up to 2");
+      }
       cfd.courant = c->positive_or("courant", cfd.courant);
       if (cfd.courant > 1.0) c->fail("courant", "a Courant limit up to 1");
       cfd.max_step_s = c->positive_or("max_step_s", cfd.max_step_s);
@@ -309,8 +319,12 @@ std::string resolved_toml(const ShipScenario& s) {
     o << "\n";
   }
   if (s.floodwater == "cfd") {
-    o << "[floodwater.cfd]\ncell_m = " << s.cfd.cell_m << "   # largest cell width, m\n"
-      << "courant = " << s.cfd.courant << "\nmax_step_s = " << s.cfd.max_step_s
+    o << "[floodwater.cfd]\ncell_m = " << s.cfd.cell_m << "   # largest cell width, m\n";
+    if (s.cfd.opening_cell_m > 0.0) {
+      o << "opening_cell_m = " << s.cfd.opening_cell_m << "   # cell width at the openings, m\n"
+        << "expansion = " << s.cfd.expansion << "   # growth of cells away from them\n";
+    }
+    o << "courant = " << s.cfd.courant << "\nmax_step_s = " << s.cfd.max_step_s
       << "   # largest NS step\npressure_solver = \"" << s.cfd.pressure_solver
       << "\"   # cholmod | cg | cg_mg\n"
       << "sea_extent_m = " << s.cfd.sea_extent_m << "   # the sea box around the damage\n"

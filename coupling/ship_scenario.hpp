@@ -54,7 +54,12 @@ struct ShipScenario {
   std::vector<std::string> open_openings, closed_openings;      // override the file's flags
   // The cfd model's numerics ([floodwater.cfd]; cfd_floodwater.hpp).
   struct Cfd {
-    double cell_m = 0.4;   // largest cell width (the thesis's coarse grid)
+    double cell_m = 0.4;  // largest cell width (the thesis's coarse grid)
+    // Local refinement (ns_domain.hpp): cells no wider than opening_cell_m over each open
+    // opening of the domain and at the sea's calm surface, growing away by `expansion` per
+    // cell up to cell_m. 0: none (a uniform grid of cell_m between the wall planes).
+    double opening_cell_m = 0.0;
+    double expansion = 1.2;
     double courant = 0.5;  // cell Courant limit (Eq. 5.15)
     // Largest NS step, s. The NS step feels the frame's motion at its start (Eq. E.4 at
     // t^n), a lag that acts on the sloshing as a negative roll damping: on the prr1-like

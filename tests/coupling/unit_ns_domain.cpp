@@ -34,6 +34,78 @@ TEST(NsDomain, AxisNodesPassThroughEveryWallPlaneAndMergeCloseOnes) {
   }
 }
 
+// Refinement (issue 5): a 0.05 m zone at 0.40-0.45 on 0.1 m cells, fine 0.01, expansion 1.2.
+// The target width min(0.1, 0.01 + 0.2 d) is that of cells growing by 1.2 from the zone.
+TEST(NsDomain, AxisNodesRefineAZoneAndGradeAwayFromIt) {
+  AxisRefinement r;
+  r.fine = 0.01;
+  r.expansion = 1.2;
+  r.zones = {{0.40, 0.45}};
+  const Eigen::VectorXd n = axis_nodes(0.0, 1.0, {0.40, 0.45}, 0.1, 0.05, r);
+  std::vector<double> v(n.data(), n.data() + n.size());
+  ASSERT_EQ(v.front(), 0.0);
+  ASSERT_EQ(v.back(), 1.0);
+  EXPECT_EQ(std::count(v.begin(), v.end(), 0.40), 1);
+  EXPECT_EQ(std::count(v.begin(), v.end(), 0.45), 1);
+  double widest = 0.0;
+  for (std::size_t k = 1; k < v.size(); ++k) {
+    const double w = v[k] - v[k - 1], mid = 0.5 * (v[k] + v[k - 1]);
+    widest = std::max(widest, w);
+    EXPECT_LE(w, 0.1 + 1e-12);
+    if (mid > 0.40 && mid < 0.45) {
+      EXPECT_LE(w, 0.01 + 1e-9) << "in the zone at " << mid;
+    }
+    // Within an interval between planes the grading follows the target: neighbours differ
+    // by no more than the expansion ratio (a few per cent for the rounding to whole cells).
+    if (k >= 2 && v[k - 1] != 0.40 && v[k - 1] != 0.45) {
+      const double ratio = w / (v[k - 1] - v[k - 2]);
+      EXPECT_LT(std::max(ratio, 1.0 / ratio), 1.2 * 1.05) << "at " << mid;
+    }
+  }
+  EXPECT_GT(widest, 0.09);  // the grading reaches the coarse cell
+  // 5 cells in the zone and about 2 x 16 graded ones beside it, against 100 uniform 0.01s.
+  EXPECT_LT(v.size(), 50u);
+  // Without zones the refinement does nothing: the uniform grid of the first test.
+  AxisRefinement none = r;
+  none.zones.clear();
+  EXPECT_EQ(axis_nodes(0.0, 1.0, {0.3, 0.7}, 0.1, 0.05, none),
+            axis_nodes(0.0, 1.0, {0.3, 0.7}, 0.1, 0.05));
+}
+
+// The door of good.toml (0.2 x 0.1 m at x = 1) refined to 0.025 m cells on a 0.1 m grid:
+// nodes on its edges, so its faces are exactly its area, 8 x 4 of them; the compartments
+// still fill their boxes exactly, and the grid stays far below the uniform 0.025 m one.
+TEST(NsDomain, OpeningsAreRefinedAndTheirEdgesLieOnNodes) {
+  const Compartments cs = good();
+  NsDomainOptions o;
+  o.cell = 0.1;
+  o.opening_cell = 0.025;
+  o.expansion = 1.2;
+  const NsDomain d = build_ns_domain(cs, o);
+  ASSERT_EQ(d.openings.size(), 1u);
+  EXPECT_EQ(d.openings[0].faces.size(), 32u);
+  EXPECT_NEAR(d.openings[0].area, 0.02, 1e-12);
+  EXPECT_NEAR(d.grid_volume[0], 0.5, 1e-12);
+  EXPECT_NEAR(d.grid_volume[1], 0.5, 1e-12);
+  for (int axis = 0; axis < 3; ++axis) {
+    const Eigen::VectorXd w = d.grid.widths(axis);
+    EXPECT_LE(w.maxCoeff(), 0.1 + 1e-12);
+  }
+  // The cells beside the door's plane are fine, those at the compartments' far ends coarse.
+  const Eigen::VectorXd wx = d.grid.widths(0);
+  const Eigen::VectorXd nx = d.grid.nodes(0);
+  for (Eigen::Index i = 0; i < wx.size(); ++i) {
+    if (nx[i] == 1.0 || nx[i + 1] == 1.0) {
+      EXPECT_LE(wx[i], 0.025 + 1e-9);
+    }
+  }
+  EXPECT_GT(wx[0], 0.05);
+  EXPECT_LT(d.grid.cell_count(), 80 * 40 * 20 / 4);
+  // A bad expansion ratio is refused.
+  o.expansion = 2.5;
+  EXPECT_THROW(build_ns_domain(cs, o), std::invalid_argument);
+}
+
 // good.toml: box A (x 0-1) and prism B (x 1-2) touching at x = 1, with a 0.2 x 0.1 m door
 // there. On 0.05 m cells the door is 4 x 2 faces, exactly its 0.02 m^2; the rest of the
 // common wall (20 x 10 faces) is a plate; the compartments fill their boxes exactly.

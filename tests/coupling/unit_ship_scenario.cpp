@@ -117,3 +117,26 @@ TEST(ShipScenario, CfdOpenInflowReadsAndRefusesByKey) {
         << e.what();
   }
 }
+
+// The CFD grid's local refinement: off unless set; opening_cell_m above cell_m and an
+// expansion ratio outside (1, 2] refused by key.
+TEST(ShipScenario, CfdRefinementReadsAndRefusesByKey) {
+  const fs::path cfd = fs::path(SEAFLOOD_SOURCE_DIR) / "scenarios/prr1-like-damaged-decay-cfd.toml";
+  EXPECT_EQ(read_ship_scenario(cfd).cfd.opening_cell_m, 0.0);
+  const auto s = read_ship_scenario(
+      cfd, {"floodwater.cfd.opening_cell_m=0.1", "floodwater.cfd.expansion=1.15"});
+  EXPECT_EQ(s.cfd.opening_cell_m, 0.1);
+  EXPECT_EQ(s.cfd.expansion, 1.15);
+  for (const auto& [set, key] : std::vector<std::pair<std::string, std::string>>{
+           {"floodwater.cfd.opening_cell_m=0.8", "floodwater.cfd.opening_cell_m"},
+           {"floodwater.cfd.opening_cell_m=-0.1", "floodwater.cfd.opening_cell_m"},
+           {"floodwater.cfd.expansion=1.0", "floodwater.cfd.expansion"},
+           {"floodwater.cfd.expansion=3.0", "floodwater.cfd.expansion"}}) {
+    try {
+      read_ship_scenario(cfd, {set});
+      ADD_FAILURE() << set << " was accepted";
+    } catch (const seaflood::core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+}
