@@ -334,6 +334,8 @@ std::unique_ptr<FloodwaterModel> make_cfd_floodwater(const ShipSetup& setup,
   const Compartments& cs = *setup.compartments;
   CfdFloodwaterOptions c;
   c.domain.cell = sc.cfd.cell_m;
+  c.domain.opening_cell = sc.cfd.opening_cell_m;
+  c.domain.expansion = sc.cfd.expansion;
   c.domain.compartments = sc.cfd.compartments;
   if (c.domain.compartments.empty()) {
     for (std::size_t k = 0; k < cs.compartments.size(); ++k) {
@@ -366,19 +368,33 @@ std::unique_ptr<FloodwaterModel> make_cfd_floodwater(const ShipSetup& setup,
     if (std::count(c.domain.compartments.begin(), c.domain.compartments.end(), name) == 0) {
       continue;
     }
-    if (o.kind != OpeningKind::kVertical || o.normal_axis != 1) {
+    const bool side_damage = o.kind == OpeningKind::kVertical && o.normal_axis == 1;
+    if (!side_damage && o.kind != OpeningKind::kHorizontal) {
       throw core::InputError(file, 0, "floodwater.model",
                              "the cfd model's sea box is built for side damage (a vertical "
-                             "opening with normal y); '" +
-                                 o.name + "' is not one");
+                             "opening with normal y) and bottom damage (a horizontal one); '" +
+                                 o.name + "' is neither");
     }
-    const double side = o.centre.y() >= 0.0 ? 1.0 : -1.0;
     NsDomainOptions::SeaBox box;
-    box.min = Eigen::Vector3d(std::min(o.centre.x() - 0.5 * o.width - e, cmin.x()),
-                              side > 0 ? 0.0 : o.centre.y() - e, o.centre.z() - 0.5 * o.height - e);
-    box.max = Eigen::Vector3d(std::max(o.centre.x() + 0.5 * o.width + e, cmax.x()),
-                              side > 0 ? o.centre.y() + e : 0.0,
-                              std::max(setup.hull.draft + e, cmax.z()));
+    const double top = std::max(setup.hull.draft + e, cmax.z());
+    if (side_damage) {
+      const double side = o.centre.y() >= 0.0 ? 1.0 : -1.0;
+      box.min =
+          Eigen::Vector3d(std::min(o.centre.x() - 0.5 * o.width - e, cmin.x()),
+                          side > 0 ? 0.0 : o.centre.y() - e, o.centre.z() - 0.5 * o.height - e);
+      box.max = Eigen::Vector3d(std::max(o.centre.x() + 0.5 * o.width + e, cmax.x()),
+                                side > 0 ? o.centre.y() + e : 0.0, top);
+    } else {
+      // Bottom damage: the sea from sea_extent below the opening up, over the compartments'
+      // plan and sea_extent beyond the opening's edges, so that it reaches the domain's
+      // sides (open there) under the hull and, where it passes the hull's side, the
+      // atmosphere above the waterline.
+      const double hw = 0.5 * o.width, hh = 0.5 * (o.circular ? o.width : o.height);
+      box.min = Eigen::Vector3d(std::min(o.centre.x() - hw - e, cmin.x()),
+                                std::min(o.centre.y() - hh - e, cmin.y()), o.centre.z() - e);
+      box.max = Eigen::Vector3d(std::max(o.centre.x() + hw + e, cmax.x()),
+                                std::max(o.centre.y() + hh + e, cmax.y()), top);
+    }
     if (!sea) {
       sea = box;
     } else {
@@ -387,6 +403,7 @@ std::unique_ptr<FloodwaterModel> make_cfd_floodwater(const ShipSetup& setup,
     }
   }
   c.domain.sea = sea;
+  if (sea) c.domain.refine_level_z = setup.hull.draft;  // (used when opening_cell_m is set)
   c.domain.hull = &setup.hull;
   // "sea_level": the compartments the sea reaches start at the sea's level on the grid.
   if (setup.flood.sea_level && sea) {

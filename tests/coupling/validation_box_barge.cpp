@@ -1,0 +1,141 @@
+// The box barge of Ruponen (2006) flooding with the CFD floodwater (thesis Ch. 8; issues 5
+// and 6): the fast versions of scenarios/flooding-box-barge-fixed.toml (case 01, bottom
+// damage, the sea as a layer under the hull) and flooding-box-barge-free.toml (case 06, side
+// damage, floating free), run by the command line on coarse graded grids for their first
+// seconds. What they check is what the first seconds decide:
+// - the inflow against Bernoulli's law through the opening's grid faces, with the discharge
+//   coefficient of a sharp-edged orifice (0.61, free-streamline theory) as resolved by the
+//   VOF on two to three cells across (0.73-0.77 on the 2-D slots of flooding-vof.md): a
+//   band of 0.55-0.9. A sea box at the wrong pressure, or a closed opening, fails it;
+// - the water balance: the compartments gain what the damage passes (3%: the section flow
+//   monitor's donor-cell weighting where the surface crosses an opening, as the Cho test);
+// - for the free barge, the sinkage against the added weight of the water taken in
+//   (-V / A_wp, the barge's 3.2 m^2 waterplane): a load of the floodwater not passed to the
+//   Cummins equation, or passed twice, fails it; and the first stage's asymmetry (R21S fills
+//   before R21P, the barge heels to starboard, thesis Sec. 8.4).
+// The long runs are recorded in docs/validation/cfd-coupling.md and flooding-vof.md.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "tests/csv_table.hpp"
+#include "tests/scratch_dir.hpp"
+
+namespace {
+
+constexpr double kGravity = 9.81;  // hulls/box-barge/hull.toml
+constexpr double kDraft = 0.5;     // m
+
+// Runs `case_file` with `sets` into a fresh scratch folder; returns the folder and leaves
+// the log beside it.
+std::filesystem::path run_case(const std::string& case_file, const std::string& sets) {
+  auto out = seaflood::test::scratch_dir();
+  std::filesystem::remove_all(out);
+  const std::string command = std::string(SEAFLOOD_CLI) + " run " + SEAFLOOD_SOURCE_DIR +
+                              "/scenarios/" + case_file + " --out " + out.string() + " " + sets +
+                              " > " + out.string() + ".log 2>&1";
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  return out;
+}
+
+// The grid faces' area of an opening, as the run's log reports it ("NAME N faces, A m^2").
+double faces_area(const std::filesystem::path& out, const std::string& opening) {
+  std::ifstream in(out.string() + ".log");
+  std::stringstream s;
+  s << in.rdbuf();
+  const std::string log = s.str();
+  std::smatch m;
+  if (!std::regex_search(log, m, std::regex(opening + " [0-9]+ faces, ([0-9.e+-]+) m\\^2"))) {
+    ADD_FAILURE() << "no face area of " << opening << " in the log";
+    return 0.0;
+  }
+  return std::stod(m[1].str());
+}
+
+// The first row at or after `time`.
+std::size_t row_at(const seaflood::test::CsvTable& t, double time) {
+  std::size_t r = 0;
+  while (r + 1 < t.rows.size() && t.at(r, "t") < time - 1e-9) ++r;
+  return r;
+}
+
+double sum_volumes(const seaflood::test::CsvTable& t, std::size_t r,
+                   std::initializer_list<const char*> compartments) {
+  double v = 0.0;
+  for (const char* c : compartments) v += t.at(r, std::string(c) + ".volume_m3");
+  return v;
+}
+
+// Case 01, fixed: 25 mm x 25 mm in DB2's bottom, 0.5 m under the sea's surface; 1.5 s on
+// 25 mm cells at the openings graded to 75 mm (23,460 cells). Measured: Cd 0.77, balance 1.3%.
+TEST(BoxBarge, FixedBargeTakesInItsBottomDamagesBernoulliFlowFromTheSeaLayer) {
+  const auto out = run_case("flooding-box-barge-fixed.toml",
+                            "--set time.end=1.5 --set floodwater.cfd.opening_cell_m=0.025 "
+                            "--set floodwater.cfd.cell_m=0.075 --set time.vtk_every=0");
+  const auto f = seaflood::test::read_csv_table(out / "flooding.csv");
+  ASSERT_GE(f.rows.size(), 4u);
+  const std::size_t last = f.rows.size() - 1;
+  const double area = faces_area(out, "damage_case01_db2_bottom");
+  // The head: the sea's surface over the bottom; DB2's water stays below a tenth of it.
+  const double bernoulli = area * std::sqrt(2.0 * kGravity * kDraft);
+  const std::size_t r1 = row_at(f, 1.0);
+  const double cd = f.at(r1, "damage_case01_db2_bottom.flow_m3s") / bernoulli;
+  std::printf("faces %.6f m^2, Cd %.3f at 1 s\n", area, cd);
+  EXPECT_GT(cd, 0.55);
+  EXPECT_LT(cd, 0.9);
+  const double gained =
+      sum_volumes(f, last, {"DB1", "DB2", "R11", "R12", "R21", "R21P", "R21S", "R22"});
+  const double entered = f.at(last, "damage_case01_db2_bottom.volume_m3");
+  std::printf("gained %.6f m^3, the damage passed %.6f m^3\n", gained, entered);
+  EXPECT_NEAR(gained, entered, 0.03 * gained);
+}
+
+// Case 06, floating free: 60 mm x 40 mm in R21S's side, its centre 0.25 m under the sea's
+// surface; 2 s on 30 mm cells at the openings graded to 75 mm (16,368 cells). Measured:
+// Cd 0.73, heave -2.41 mm against -V / A_wp = -2.43 mm at 2 s, R21S 1.73 L and R21P 0.12 L
+// at 1 s.
+TEST(BoxBarge, FreeBargeSinksUnderTheWaterItTakesInAndHeelsToTheDamage) {
+  const auto out = run_case("flooding-box-barge-free.toml",
+                            "--set time.end=2 --set floodwater.cfd.opening_cell_m=0.03 "
+                            "--set floodwater.cfd.cell_m=0.075 --set time.vtk_every=0");
+  const auto f = seaflood::test::read_csv_table(out / "flooding.csv");
+  const auto m = seaflood::test::read_csv_table(out / "motions.csv");
+  ASSERT_GE(f.rows.size(), 10u);
+  const std::size_t last = f.rows.size() - 1, r1 = row_at(f, 1.0);
+  const auto rooms = {"R11", "R12", "R21", "R21P", "R21S", "R22"};
+
+  // The inflow over the first second (the sinkage is a millimetre: the head stays 0.25 m).
+  const double area = faces_area(out, "damage_case06_r21s_side");
+  const double cd = sum_volumes(f, r1, rooms) /
+                    (f.at(r1, "t") * area * std::sqrt(2.0 * kGravity * (kDraft - 0.25)));
+  std::printf("faces %.6f m^2, mean Cd %.3f over the first second\n", area, cd);
+  EXPECT_GT(cd, 0.55);
+  EXPECT_LT(cd, 0.9);
+  const double gained = sum_volumes(f, last, rooms);
+  const double entered = f.at(last, "damage_case06_r21s_side.volume_m3");
+  EXPECT_NEAR(gained, entered, 0.03 * gained);
+
+  // The sinkage: the added weight's static one, -V / A_wp. The water comes in at a steady
+  // rate; a ramp load on the heave oscillator (about 3.6 rad/s) overshoots its static
+  // response by at most rate / omega, 0.33 mm or 14% at 2 s: a 20% band.
+  const double waterplane = 4.0 * 0.8;
+  const double static_sinkage = -gained / waterplane;
+  const double heave = m.at(m.rows.size() - 1, "heave");
+  std::printf("heave %.5f m against -V/A_wp %.5f m at %.1f s\n", heave, static_sinkage,
+              m.at(m.rows.size() - 1, "t"));
+  EXPECT_NEAR(heave, static_sinkage, 0.2 * std::abs(static_sinkage));
+
+  // The first stage is asymmetric: the jet fills R21S first, and the barge heels towards
+  // the damage (starboard down: positive roll in ship axes, x forward, y to port).
+  EXPECT_GT(f.at(r1, "R21S.volume_m3"), 3.0 * f.at(r1, "R21P.volume_m3"));
+  EXPECT_GT(m.at(m.rows.size() - 1, "roll_deg"), 0.1);
+}
+
+}  // namespace
