@@ -63,7 +63,7 @@ TEST(NsDomain, AxisNodesRefineAZoneAndGradeAwayFromIt) {
     }
   }
   EXPECT_GT(widest, 0.09);  // the grading reaches the coarse cell
-  // 5 cells in the zone and about 2 x 16 graded ones beside it, against 100 uniform 0.01s.
+  // 5 cells in the zone and 24 graded ones beside it (29 in all), against 100 uniform 0.01s.
   EXPECT_LT(v.size(), 50u);
   // Without zones the refinement does nothing: the uniform grid of the first test.
   AxisRefinement none = r;
