@@ -244,12 +244,10 @@ void CfdFloodwater::advance(double t0, const ShipKinematics& k0, double t1,
   t1_ = t1;
   k0_ = k0;
   k1_ = k1;
-  const std::vector<double> flow_before = opening_flow_;
+  solver_->reset_passed_water();
   solver_->advance_to(t1);
   update_load();
-  for (std::size_t o = 0; o < opening_flow_.size(); ++o) {
-    opening_volume_[o] += 0.5 * (flow_before[o] + opening_flow_[o]) * (t1 - t0);
-  }
+  measure_opening_flows(t1 - t0);
 }
 
 namespace {
@@ -390,30 +388,31 @@ void CfdFloodwater::update_load() {
   }
   flat_felt_ = flat_water_load(k.x);
   dynamic_ = cfd_load_ + mass_ * k.a - flat_felt_;
+}
 
-  // Opening flows: the water through each opening's faces, u A times the upwind cell's
-  // alpha (air passes as well: through a side damage spanning the surface water leaves
-  // below while air enters above, and the volume flow is nearly zero), positive into the
-  // first-named space.
-  const auto& u = solver_->fields().velocity;
-  const Eigen::VectorXd& alpha = solver_->fields().alpha;
+void CfdFloodwater::measure_opening_flows(double dt) {
+  // The water through each opening's faces over the step, from the VOF transport's own
+  // face fluxes (ns::Solver::passed_water: the water alone, where through a side damage
+  // spanning the surface water leaves below while air enters above), positive into the
+  // first-named space; the flow is the step's mean. The compartments' water then changes
+  // by exactly what their openings passed (and any vent-clipped volume).
+  const ns::RectilinearGrid& g = domain_.grid;
+  const auto& passed = solver_->passed_water();
   std::fill(opening_flow_.begin(), opening_flow_.end(), 0.0);
   for (const auto& of : domain_.openings) {
     const Opening& op = compartments_.openings[static_cast<std::size_t>(of.opening)];
-    const int b1 = (of.axis + 1) % 3, b2 = (of.axis + 2) % 3;
-    double q = 0.0;
+    double volume = 0.0;
     for (int f : of.faces) {
       const auto dims = g.face_dims(of.axis);
       const std::array<int, 3> ijk{f % dims[0], (f / dims[0]) % dims[1], f / (dims[0] * dims[1])};
-      const int upper_cell = g.cell_index(ijk[0], ijk[1], ijk[2]);
-      const int lower_cell = upper_cell - g.cell_stride(of.axis);
-      const int upper = domain_.cell_compartment[static_cast<std::size_t>(upper_cell)];
+      const int upper =
+          domain_.cell_compartment[static_cast<std::size_t>(g.cell_index(ijk[0], ijk[1], ijk[2]))];
       const int space = upper == NsDomain::kSea ? -1 : upper;  // (-1: the sea in Opening)
-      const double sign = space == op.compartment[0] ? 1.0 : -1.0;
-      const double flux = u[of.axis][f] * g.widths(b1)[ijk[b1]] * g.widths(b2)[ijk[b2]];
-      q += sign * flux * std::clamp(alpha[flux >= 0.0 ? lower_cell : upper_cell], 0.0, 1.0);
+      volume += (space == op.compartment[0] ? 1.0 : -1.0) * passed[of.axis][f];
     }
-    opening_flow_[static_cast<std::size_t>(of.opening)] = q;
+    const auto o = static_cast<std::size_t>(of.opening);
+    opening_volume_[o] += volume;
+    opening_flow_[o] = dt > 0.0 ? volume / dt : 0.0;
   }
 }
 

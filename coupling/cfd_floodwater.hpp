@@ -139,6 +139,7 @@ class CfdFloodwater final : public FloodwaterModel {
   std::vector<WaterOfCompartment> water() const;
   void make_solver();
   void update_load();
+  void measure_opening_flows(double dt);         // opening_flow_ and opening_volume_ over a step
   ShipKinematics kinematics_at(double t) const;  // linear in the coupling step
   ns::FrameMotion frame_motion(double t) const;
   // Weight load of each included compartment's water (volumes_) with a flat earth-level
@@ -159,7 +160,7 @@ class CfdFloodwater final : public FloodwaterModel {
   seakeeping::Vector5d flat_felt_ = seakeeping::Vector5d::Zero();  // flat_water_load, felt pose
   std::vector<double> volumes_;                  // m^3 per compartment at the last coupling time
   std::vector<double> opening_volume_;           // m^3 passed so far, per opening of the file
-  std::vector<double> opening_flow_;             // m^3/s at the last coupling time
+  std::vector<double> opening_flow_;             // m^3/s, the last coupling step's mean
   std::vector<std::uint8_t> compartment_cells_;  // the cells whose pressure loads the ship
   std::vector<ns::Vent> vents_;                  // the domain's compartments' [[vent]]s
 };

@@ -322,6 +322,7 @@ void CicsamAdvection::limit_and_update(Eigen::VectorXd& alpha) {
           const double limited = limiter * a;
           alpha[lower] -= limited / volume_[lower];
           alpha[upper] += limited / volume_[upper];
+          low_flux_[axis][f] += limited;  // now the face's whole water volume (passed_water)
         }
   }
 }

@@ -62,6 +62,12 @@ class CicsamAdvection {
   void advance(const std::array<Eigen::VectorXd, 3>& velocity, double dt, Eigen::VectorXd& alpha,
                const OpenBoundaryValues* open = nullptr);
 
+  // The water volume (m^3, positive in +axis) that the last advance() moved through each
+  // face: the low-order flux plus the limited antidiffusive one. Summed over a cell's faces
+  // it is exactly that cell's change of alpha V, so an opening's flow taken from it closes
+  // the water balance to round-off (where a face's donor alpha times its volume flux does
+  // not, once the free surface crosses the face).
+  const std::array<Eigen::VectorXd, 3>& passed_water() const { return low_flux_; }
   // Eq. (5.15) per cell: Co = dt / V * sum of the outward face fluxes (for a divergence-free
   // field equal to the inward ones), left from the last advance().
   const Eigen::VectorXd& cell_courant() const { return cell_courant_; }
@@ -98,6 +104,8 @@ class CicsamAdvection {
   Eigen::VectorXd volume_;
   Eigen::VectorXd cell_courant_;
   Eigen::Matrix3Xd gradient_;
+  // low_flux_: the first-order face fluxes, to which limit_and_update() adds the limited
+  // antidiffusive ones (then passed_water()).
   std::array<Eigen::VectorXd, 3> low_flux_, antidiffusive_flux_;
   Eigen::VectorXd alpha_low_, positive_in_, negative_out_, upper_bound_, lower_bound_;
   std::vector<ImplicitFace> implicit_faces_;

@@ -79,6 +79,7 @@ Solver::Solver(NsCase ns_case)
   open_values_ = open_boundary_values();
   mixture_.update(case_.grid, faces_, case_.fluids, fields_.alpha, &open_values_, level_gravity());
   for (int axis = 0; axis < 3; ++axis) predicted_[axis].setZero(case_.grid.face_count(axis));
+  reset_passed_water();
   initialise_pressure();
   if (air.model != AirModel::kIncompressible) start_trapped_air_at_atmospheric_pressure();
 }
@@ -237,8 +238,13 @@ void Solver::restore(const FlowFields& fields, double time, long step_count, dou
   time_ = time;
   step_count_ = step_count;
   last_step_ = last_step;
+  reset_passed_water();
   open_values_ = open_boundary_values();
   mixture_.update(case_.grid, faces_, case_.fluids, fields_.alpha, &open_values_, level_gravity());
+}
+
+void Solver::reset_passed_water() {
+  for (int axis = 0; axis < 3; ++axis) passed_water_[axis].setZero(case_.grid.face_count(axis));
 }
 
 FrameMotion Solver::frame_motion(double time) const {
@@ -258,6 +264,7 @@ void Solver::step(double max_step) {
   // (inflow through a hydrostatic side carries the outside water below its level).
   open_values_ = open_boundary_values();
   cicsam_.advance(fields_.velocity, dt, fields_.alpha, &open_values_);
+  for (int axis = 0; axis < 3; ++axis) passed_water_[axis] += cicsam_.passed_water()[axis];
   if (case_.air.model != AirModel::kIncompressible) clip_compressed_cells();
   // 3. Mixture density and viscosity (those of t^n kept for the momentum's mass balance).
   std::swap(old_mixture_, mixture_);

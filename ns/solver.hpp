@@ -77,6 +77,11 @@ class Solver {
   // With compressible air: the water volume that clipping alpha to [0, 1] has removed so
   // far (m^3; negative: added), the one departure from the flux form's exact balance.
   double clipped_water_volume() const { return clipped_water_; }
+  // The water volume (m^3, positive in +axis) through each face summed over the steps since
+  // the last reset_passed_water() (or the start, or a restore()): the VOF transport's own
+  // fluxes, so the water an opening passed balances the volumes it joins to round-off.
+  const std::array<Eigen::VectorXd, 3>& passed_water() const { return passed_water_; }
+  void reset_passed_water();
   // Pressure and inflow alpha on the open faces at time() (hydrostatic sides).
   OpenBoundaryValues open_boundary_values() const;
   // The effective gravity g - dU/dt for FaceWeight::kLevel, none otherwise.
@@ -101,6 +106,7 @@ class Solver {
   PressureProjection projection_;
   OpenBoundaryValues open_values_;
   std::array<Eigen::VectorXd, 3> predicted_;
+  std::array<Eigen::VectorXd, 3> passed_water_;
   AirTerms air_terms_;
   std::vector<int> vent_cells_;
   double clipped_water_ = 0.0;

@@ -7,8 +7,11 @@
 //   coefficient of a sharp-edged orifice (0.61, free-streamline theory) as resolved by the
 //   VOF on two to three cells across (0.73-0.77 on the 2-D slots of flooding-vof.md): a
 //   band of 0.55-0.9. A sea box at the wrong pressure, or a closed opening, fails it;
-// - the water balance: the compartments gain what the damage passes (3%: the section flow
-//   monitor's donor-cell weighting where the surface crosses an opening, as the Cho test);
+// - the water balance: the compartments gain what the damage passed. The CFD model takes
+//   an opening's flow from the VOF transport's own face fluxes, so this holds to round-off
+//   but for the water the compressed-air clip removes (ns::Solver::clipped_water_volume);
+//   0.1%: wrong faces or signs in an opening's list, or a volume counted in the wrong
+//   compartment, fail it;
 // - for the free barge, the sinkage against the added weight of the water taken in
 //   (-V / A_wp, the barge's 3.2 m^2 waterplane): a load of the floodwater not passed to the
 //   Cummins equation, or passed twice, fails it; and the first stage's asymmetry (R21S fills
@@ -74,7 +77,8 @@ double sum_volumes(const seaflood::test::CsvTable& t, std::size_t r,
 }
 
 // Case 01, fixed: 25 mm x 25 mm in DB2's bottom, 0.5 m under the sea's surface; 1.5 s on
-// 25 mm cells at the openings graded to 75 mm (23,460 cells). Measured: Cd 0.77, balance 1.3%.
+// 25 mm cells at the openings graded to 75 mm (23,460 cells). Measured: Cd 0.753 (the mean
+// over the coupling step at 1 s), balance within 1e-6.
 TEST(BoxBarge, FixedBargeTakesInItsBottomDamagesBernoulliFlowFromTheSeaLayer) {
   const auto out = run_case("flooding-box-barge-fixed.toml",
                             "--set time.end=1.5 --set floodwater.cfd.opening_cell_m=0.025 "
@@ -93,8 +97,8 @@ TEST(BoxBarge, FixedBargeTakesInItsBottomDamagesBernoulliFlowFromTheSeaLayer) {
   const double gained =
       sum_volumes(f, last, {"DB1", "DB2", "R11", "R12", "R21", "R21P", "R21S", "R22"});
   const double entered = f.at(last, "damage_case01_db2_bottom.volume_m3");
-  std::printf("gained %.6f m^3, the damage passed %.6f m^3\n", gained, entered);
-  EXPECT_NEAR(gained, entered, 0.03 * gained);
+  std::printf("gained %.9f m^3, the damage passed %.9f m^3\n", gained, entered);
+  EXPECT_NEAR(gained, entered, 1e-3 * gained);
 }
 
 // Case 06, floating free: 60 mm x 40 mm in R21S's side, its centre 0.25 m under the sea's
@@ -120,7 +124,7 @@ TEST(BoxBarge, FreeBargeSinksUnderTheWaterItTakesInAndHeelsToTheDamage) {
   EXPECT_LT(cd, 0.9);
   const double gained = sum_volumes(f, last, rooms);
   const double entered = f.at(last, "damage_case06_r21s_side.volume_m3");
-  EXPECT_NEAR(gained, entered, 0.03 * gained);
+  EXPECT_NEAR(gained, entered, 1e-3 * gained);
 
   // The sinkage: the added weight's static one, -V / A_wp. The water comes in at a steady
   // rate; a ramp load on the heave oscillator (about 3.6 rad/s) overshoots its static
