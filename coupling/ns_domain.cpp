@@ -68,17 +68,17 @@ Eigen::VectorXd axis_nodes(double lo, double hi, std::vector<double> planes, dou
 
 namespace {
 
-// Whether the face centre c (on a plane normal to `axis`) lies inside the opening's extent:
-// a vertical opening spans width along the horizontal axis of its wall and height along z;
-// a horizontal one width along x and height along y; a circle its diameter.
-// in_plane: the distance along the normal does not count (an opening to the sea through a
-// staircase shell: its faces normal to the opening wherever the steps are).
 // The in-plane axes of an opening: its width along the first, its height along the second.
 std::array<int, 2> in_plane_axes(const Opening& o) {
   if (o.kind == OpeningKind::kVertical) return {o.normal_axis == 0 ? 1 : 0, 2};
   return {0, 1};
 }
 
+// Whether the face centre c (on a plane normal to `axis`) lies inside the opening's extent:
+// a vertical opening spans width along the horizontal axis of its wall and height along z;
+// a horizontal one width along x and height along y; a circle its diameter.
+// in_plane: the distance along the normal does not count (an opening to the sea through a
+// staircase shell: its faces normal to the opening wherever the steps are).
 bool opening_covers(const Opening& o, int axis, const Eigen::Vector3d& c, double half_cell,
                     bool in_plane = false) {
   if (axis != o.normal_axis) return false;

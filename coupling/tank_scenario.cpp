@@ -3,13 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "core/input_error.hpp"
 #include "core/number_list.hpp"
 #include "core/toml_override.hpp"
 #include "core/toml_reader.hpp"
+#include "coupling/quasi_static_flooding.hpp"
 #include "ns/monitors.hpp"
+#include "seakeeping/wave_field.hpp"
 
 namespace seaflood::coupling {
 
@@ -266,6 +270,31 @@ TankScenario read_tank_scenario(const std::filesystem::path& file,
       m->fail("type", "unknown motion '" + s.motion.type + "' (none | horizontal_oscillation)");
     }
     m->reject_unknown_keys();
+  }
+
+  if (const auto w = root.optional_table("waves")) {
+    s.waves.height = w->number("height_m");
+    if (!(s.waves.height >= 0.0)) w->fail("height_m", "a wave height is >= 0 (m)");
+    s.waves.omega = w->positive("omega_rad_s");
+    const double heading = w->number_or("heading_deg", 0.0);
+    if (heading != 0.0 && heading != 180.0) {
+      w->fail("heading_deg", "0 (towards +x) or 180 (towards -x)");
+    }
+    s.waves.heading = heading * std::numbers::pi / 180.0;
+    s.waves.ramp = w->number_or("ramp_s", 2.0 * 2.0 * std::numbers::pi / s.waves.omega);
+    if (!(s.waves.ramp >= 0.0)) w->fail("ramp_s", "a ramp time is >= 0 (s)");
+    // The calm level: the hydrostatic sides', which must agree.
+    std::optional<double> calm;
+    for (int k = 0; k < 4; ++k) {
+      if (s.boundaries.kind[k] != ns::BoundaryKind::kHydrostatic) continue;
+      if (calm && std::abs(*calm - s.boundaries.level[k]) > 1e-12) {
+        w->fail("height_m", "the hydrostatic sides' levels differ: a wave needs one calm level");
+      }
+      calm = s.boundaries.level[k];
+    }
+    if (!calm) w->fail("height_m", "a wave enters through hydrostatic sides: the case has none");
+    s.waves.calm_level = *calm;
+    w->reject_unknown_keys();
   }
 
   if (const auto n = root.optional_table("numerics")) {
@@ -581,6 +610,22 @@ ns::NsCase TankScenario::ns_case() const {
   if (motion.type == "horizontal_oscillation") {
     c.frame_motion = ns::horizontal_oscillation(motion.amplitude, motion.omega, gravity);
   }
+  if (waves.height > 0.0) {
+    // Earth axes: X, Y the grid's x, y; Z up from the calm surface.
+    const auto wave = seakeeping::IncidentWave::regular(0.5 * waves.height, waves.omega,
+                                                        waves.heading, 0.0, -gravity.z());
+    const WaveSpec spec = waves;
+    c.sea = [wave, spec](double x, double y, double t) {
+      return spec.calm_level + wave_pressure_head(wave, spec.ramp, t, {x, y, 0.0});
+    };
+    const double rho_g = fluids.water_density * -gravity.z();
+    c.sea_wave_pressure = [wave, spec, rho_g](const Eigen::Vector3d& p, double t) {
+      const double z = p.z() - spec.calm_level;
+      if (z >= 0.0) return 0.0;
+      return rho_g * (wave_pressure_head(wave, spec.ramp, t, {p.x(), p.y(), z}) -
+                      wave_pressure_head(wave, spec.ramp, t, {p.x(), p.y(), 0.0}));
+    };
+  }
   return c;
 }
 
@@ -759,6 +804,12 @@ std::string resolved_toml(const TankScenario& s) {
   if (s.motion.type == "horizontal_oscillation") {
     o << "amplitude = " << s.motion.amplitude << "  # m, x_frame = amplitude sin(omega t)\n"
       << "omega = " << s.motion.omega << "  # rad/s\n";
+  }
+  if (s.waves.height > 0.0) {
+    o << "\n[waves]   # a regular deep-water wave through the hydrostatic sides\n"
+      << "height_m = " << s.waves.height << "\nomega_rad_s = " << s.waves.omega
+      << "\nheading_deg = " << std::round(s.waves.heading * 180.0 / std::numbers::pi)
+      << "\nramp_s = " << s.waves.ramp << "\n";
   }
   o << "\n[numerics]\n"
     << "courant = " << s.time_step.courant_limit << "\n"

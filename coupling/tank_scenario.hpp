@@ -70,6 +70,19 @@ struct MotionSpec {
   double omega = 0.0;      // rad/s
 };
 
+// [waves]: a regular deep-water wave of the sea beyond the hydrostatic sides (thesis Sec.
+// 6.1.6, Eq. 6.20; issue 5's incident-wave side): each side's column faces the wave's
+// elevation above the calm level (the sides' common *_level) and, below it, the wave's
+// pressure decaying as e^{K Z}, so the water it drives in moves as the wave does
+// (hydrostatic_side.hpp, tests/ns/verification_wave_inflow.cpp). Height 0: none.
+struct WaveSpec {
+  double height = 0.0;      // m, crest to trough
+  double omega = 0.0;       // rad/s
+  double heading = 0.0;     // rad, 0: travelling towards +x, pi: towards -x
+  double ramp = 0.0;        // s, the half-cosine ramp of its amplitude from t = 0
+  double calm_level = 0.0;  // m, z of the calm surface (the hydrostatic sides' level)
+};
+
 struct TankScenario {
   std::filesystem::path source;
   std::string title;
@@ -85,6 +98,7 @@ struct TankScenario {
   std::vector<SolidBox> solids;
   std::vector<PlateSpec> plates;
   MotionSpec motion;
+  WaveSpec waves;
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};
   ns::TimeStepControl time_step;
   ns::PressureSolverKind pressure_solver = ns::PressureSolverKind::kCholmod;

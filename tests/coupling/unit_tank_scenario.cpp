@@ -2,6 +2,8 @@
 // back to the same case; bad input names the file, line and key.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -416,4 +418,40 @@ TEST(TankScenario, PlatesBlockTheFacesOfTheirPlane) {
   const auto r = read_tank_scenario(write_case("plate-resolved.toml", resolved_toml(s)));
   EXPECT_EQ(r.ns_case().grid.blocked_face_count(), 3);
   expect_error(kMinimal + std::string("[[plate]]\nnormal = \"w\"\nat = 0.5\n"), 16, "plate.normal");
+}
+
+// [waves] (issue 5's incident-wave side): the sea beyond the hydrostatic side rises and falls
+// as the regular deep-water wave, calm level + (H/2) cos(K x - w t) after the ramp, and below
+// the calm level the wave's pressure decays as e^{K Z} (Eq. 6.20), of which the column to
+// the elevation carries rho g eta: the side adds rho g eta (e^{K Z} - 1). Echoed, it reads
+// back; bad values are named by key.
+TEST(TankScenario, WavesDriveTheHydrostaticSidesSea) {
+  const std::string waves = "[waves]\nheight_m = 0.1\nomega_rad_s = 4.0\nramp_s = 1.0\n";
+  const auto s = read_tank_scenario(write_case("waves.toml", std::string(kOpenSide) + waves));
+  EXPECT_DOUBLE_EQ(s.waves.calm_level, 0.5);
+  const auto c = s.ns_case();
+  ASSERT_TRUE(static_cast<bool>(c.sea));
+  ASSERT_TRUE(static_cast<bool>(c.sea_wave_pressure));
+  const double g = 9.81, k = 16.0 / g, t = 2.3, x = 0.7;
+  const double eta = 0.05 * std::cos(k * x - 4.0 * t);
+  EXPECT_NEAR(c.sea(x, 0.5, t), 0.5 + eta, 1e-12);
+  EXPECT_NEAR(c.sea(x, 0.5, 0.0), 0.5, 1e-12);  // ramped from calm
+  const double z = 0.5 - 1.0 / k;               // one decay length under the calm level
+  EXPECT_NEAR(c.sea_wave_pressure({x, 0.5, z}, t), 1000.0 * g * eta * (std::exp(-1.0) - 1.0), 1e-9);
+  EXPECT_EQ(c.sea_wave_pressure({x, 0.5, 0.55}, t), 0.0);  // above the calm level: the column
+  const auto r = read_tank_scenario(write_case("waves-resolved.toml", resolved_toml(s)));
+  EXPECT_DOUBLE_EQ(r.waves.height, 0.1);
+  EXPECT_DOUBLE_EQ(r.waves.omega, 4.0);
+  EXPECT_DOUBLE_EQ(r.waves.ramp, 1.0);
+
+  const std::string base = kOpenSide;
+  const int at = static_cast<int>(std::count(base.begin(), base.end(), '\n')) + 2;
+  expect_error(base + "[waves]\nheight_m = 0.1\nomega_rad_s = 4.0\nheading_deg = 90\n", at + 2,
+               "waves.heading_deg");
+  expect_error(base + "[waves]\nheight_m = -0.1\nomega_rad_s = 4.0\n", at, "waves.height_m");
+  std::string closed = base;
+  closed.replace(closed.find("x_max = \"hydrostatic\"\nx_max_level = 0.5\n"), 39, "");
+  const int at_closed = static_cast<int>(std::count(closed.begin(), closed.end(), '\n')) + 2;
+  expect_error(closed + "[waves]\nheight_m = 0.1\nomega_rad_s = 4.0\n", at_closed,
+               "waves.height_m");
 }
