@@ -485,8 +485,14 @@ std::string CfdFloodwater::describe() const {
     if (cell != NsDomain::kSolid) ++fluid;
   }
   std::ostringstream o;
+  double narrowest = std::numeric_limits<double>::infinity(), widest = 0.0;
+  for (int axis = 0; axis < 3; ++axis) {
+    narrowest = std::min(narrowest, g.widths(axis).minCoeff());
+    widest = std::max(widest, g.widths(axis).maxCoeff());
+  }
   o << "cfd domain: " << g.cells(0) << " x " << g.cells(1) << " x " << g.cells(2) << " = "
-    << g.cell_count() << " cells, " << fluid << " fluid (";
+    << g.cell_count() << " cells of " << narrowest << " to " << widest << " m, " << fluid
+    << " fluid (";
   for (std::size_t n = 0; n < domain_.included.size(); ++n) {
     const int c = domain_.included[n];
     o << (n ? ", " : "") << compartments_.compartments[static_cast<std::size_t>(c)].name << " "
