@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Overlays the flooding of ship runs (seaflood run, kind "ship"): each compartment's water
 volume from flooding.csv, one panel per compartment, one line per run (CFD against
-quasi-static, say), and below them the heave (mm), roll and pitch (deg) from motions.csv.
+quasi-static, say), and below them the heave (mm), roll and pitch (deg) from motions.csv
+(left out when every run is fixed).
 Writes the plot (PNG) and the curves (CSV on the first run's times: t, then
 <label>.<compartment> in m^3; the other runs interpolated linearly, empty past their end).
 
@@ -65,8 +66,12 @@ def main():
             if n + ".volume_m3" not in f:
                 sys.exit(f"plot_flooding: {r}/flooding.csv: no column '{n}.volume_m3'")
 
+    def moves(m):  # a fixed run's motions are the equilibrium's, constant to round-off
+        return any(k in m and max(m[k]) - min(m[k]) > 1e-9 for k in ("heave", "roll_deg", "pitch_deg"))
+
+    with_motions = any(moves(m) for m in motions)
     cols = 3
-    rows = (len(names) + cols - 1) // cols + 1
+    rows = (len(names) + cols - 1) // cols + (1 if with_motions else 0)
     fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 2.6 * rows), squeeze=False)
     for k, n in enumerate(names):
         ax = axes[k // cols][k % cols]
@@ -75,11 +80,11 @@ def main():
         ax.set_title(n, fontsize=9)
         ax.set_ylabel("water (L)")
         ax.grid(alpha=0.3)
-    for k in range(len(names), (rows - 1) * cols):
+    for k in range(len(names), (rows - (1 if with_motions else 0)) * cols):
         axes[k // cols][k % cols].axis("off")
-    for c, (key, scale, unit) in enumerate(
-        (("heave", 1e3, "heave (mm)"), ("roll_deg", 1.0, "roll (deg)"),
-         ("pitch_deg", 1.0, "pitch (deg)"))):
+    motion_panels = (("heave", 1e3, "heave (mm)"), ("roll_deg", 1.0, "roll (deg)"),
+                     ("pitch_deg", 1.0, "pitch (deg)"))
+    for c, (key, scale, unit) in enumerate(motion_panels if with_motions else ()):
         ax = axes[rows - 1][c]
         for m, lab in zip(motions, labels):
             if key in m:
