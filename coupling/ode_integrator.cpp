@@ -222,6 +222,13 @@ struct CvodeIntegrator::Impl {
   std::string last_error;      // CVODE's own message for the last failure
   std::string rhs_problem;     // e.g. a non-finite derivative
   bool stop_time_set = false;
+  // CVODE's counters up to the last restart at a switch (CVodeReInit zeroes them), and the
+  // number of those restarts, since the caller's last (re)start.
+  struct Counters {
+    long steps = 0, rhs = 0, jacobians = 0, jacobian_rhs = 0, error_tests = 0, convergence = 0;
+  };
+  Counters carried;
+  long switch_restarts = 0;
   // Declaration order = construction order; destruction runs backwards.
   ContextPtr ctx;
   VectorPtr y;
@@ -250,6 +257,41 @@ struct CvodeIntegrator::Impl {
       self->pending = std::current_exception();
       return -1;  // unrecoverable
     }
+  }
+
+  static int switch_callback(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
+    auto* self = static_cast<Impl*>(user);
+    try {
+      Eigen::Map<Eigen::VectorXd> out(g, static_cast<Eigen::Index>(self->options.switch_count));
+      self->options.switches(t, map(y), out);
+      return 0;
+    } catch (...) {
+      self->pending = std::current_exception();
+      return -1;
+    }
+  }
+
+  Counters current() const {
+    void* m = mem.get();
+    Counters c;
+    check_cvode(CVodeGetNumSteps(m, &c.steps), "CVodeGetNumSteps");
+    check_cvode(CVodeGetNumRhsEvals(m, &c.rhs), "CVodeGetNumRhsEvals");
+    check_cvode(CVodeGetNumJacEvals(m, &c.jacobians), "CVodeGetNumJacEvals");
+    check_cvode(CVodeGetNumLinRhsEvals(m, &c.jacobian_rhs), "CVodeGetNumLinRhsEvals");
+    check_cvode(CVodeGetNumErrTestFails(m, &c.error_tests), "CVodeGetNumErrTestFails");
+    check_cvode(CVodeGetNumNonlinSolvConvFails(m, &c.convergence),
+                "CVodeGetNumNonlinSolvConvFails");
+    return c;
+  }
+  Counters total() const {
+    Counters c = current();
+    c.steps += carried.steps;
+    c.rhs += carried.rhs;
+    c.jacobians += carried.jacobians;
+    c.jacobian_rhs += carried.jacobian_rhs;
+    c.error_tests += carried.error_tests;
+    c.convergence += carried.convergence;
+    return c;
   }
 
   // The user's Jacobian on CVODE's dense matrix (column-major, leading dimension n).
@@ -347,6 +389,15 @@ struct CvodeIntegrator::Impl {
       check_created(weights, "N_VNew_Serial");
       check_cvode(CVodeSetJacFn(mem.get(), &Impl::jacobian_callback), "CVodeSetJacFn");
     }
+    if (options.switch_count > 0) {
+      if (!options.switches)
+        throw std::invalid_argument("CvodeIntegrator: switch_count without switches");
+      check_cvode(
+          CVodeRootInit(mem.get(), static_cast<int>(options.switch_count), &Impl::switch_callback),
+          "CVodeRootInit");
+      // A switch that starts at zero (a compartment exactly full at t0) is not a crossing.
+      check_cvode(CVodeSetNoInactiveRootWarn(mem.get()), "CVodeSetNoInactiveRootWarn");
+    }
     check_cvode(CVodeSetMaxNumSteps(mem.get(), options.max_steps), "CVodeSetMaxNumSteps");
     if (options.max_step > 0.0) {
       check_cvode(CVodeSetMaxStep(mem.get(), options.max_step), "CVodeSetMaxStep");
@@ -386,6 +437,8 @@ void CvodeIntegrator::reset(double t0, const Eigen::VectorXd& y0) {
 }
 
 void CvodeIntegrator::restart() {
+  impl_->carried = {};
+  impl_->switch_restarts = 0;
   map(impl_->y.get()) = y_;
   impl_->last_error.clear();
   impl_->rhs_problem.clear();
@@ -429,52 +482,52 @@ const Eigen::VectorXd& CvodeIntegrator::advance(double t_out, bool stop_there) {
     impl_->stop_time_set = false;
   }
   sunrealtype t_ret = t_;
-  impl_->last_error.clear();
-  impl_->rhs_problem.clear();
-  const int flag = CVode(mem, t_out, impl_->y.get(), &t_ret, CV_NORMAL);
-  if (impl_->pending) {
-    auto e = impl_->pending;
-    impl_->pending = nullptr;
-    std::rethrow_exception(e);
+  for (;;) {
+    impl_->last_error.clear();
+    impl_->rhs_problem.clear();
+    const int flag = CVode(mem, t_out, impl_->y.get(), &t_ret, CV_NORMAL);
+    if (impl_->pending) {
+      auto e = impl_->pending;
+      impl_->pending = nullptr;
+      std::rethrow_exception(e);
+    }
+    check_cvode(flag, "CVode", impl_->detail(t_ret));
+    if (flag != CV_ROOT_RETURN) break;
+    // A switch at t_ret: the caller changes its modes, and the integrator restarts there
+    // (also when no mode changed: CVODE refuses, with CV_ILL_INPUT, to go on from a root
+    // near which the function stays within its tolerance of zero). The stop time, if any,
+    // stays set.
+    std::vector<int> found(impl_->options.switch_count, 0);
+    check_cvode(CVodeGetRootInfo(mem, found.data()), "CVodeGetRootInfo");
+    const Eigen::VectorXd y_switch = map(impl_->y.get());
+    if (impl_->options.on_switch) impl_->options.on_switch(t_ret, y_switch, found);
+    impl_->carried = impl_->total();
+    ++impl_->switch_restarts;
+    check_cvode(CVodeReInit(mem, t_ret, impl_->y.get()), "CVodeReInit", impl_->detail(t_ret));
+    if (t_ret >= t_out) break;
   }
-  check_cvode(flag, "CVode", impl_->detail(t_ret));
   // CV_NORMAL returns at t_out exactly (interpolated) and CV_TSTOP_RETURN at tstop.
   t_ = t_out;
   y_ = map(impl_->y.get());
   return y_;
 }
 
-long CvodeIntegrator::steps() const {
-  long n = 0;
-  check_cvode(CVodeGetNumSteps(impl_->mem.get(), &n), "CVodeGetNumSteps");
-  return n;
-}
+long CvodeIntegrator::steps() const { return impl_->total().steps; }
 
-long CvodeIntegrator::rhs_evaluations() const {
-  long n = 0;
-  check_cvode(CVodeGetNumRhsEvals(impl_->mem.get(), &n), "CVodeGetNumRhsEvals");
-  return n;
-}
+long CvodeIntegrator::rhs_evaluations() const { return impl_->total().rhs; }
 
-long CvodeIntegrator::jacobian_evaluations() const {
-  long n = 0;
-  check_cvode(CVodeGetNumJacEvals(impl_->mem.get(), &n), "CVodeGetNumJacEvals");
-  return n;
-}
+long CvodeIntegrator::jacobian_evaluations() const { return impl_->total().jacobians; }
 
-long CvodeIntegrator::jacobian_rhs_evaluations() const {
-  long n = 0;
-  check_cvode(CVodeGetNumLinRhsEvals(impl_->mem.get(), &n), "CVodeGetNumLinRhsEvals");
-  return n;
-}
+long CvodeIntegrator::jacobian_rhs_evaluations() const { return impl_->total().jacobian_rhs; }
 
 CvodeIntegrator::Diagnostics CvodeIntegrator::diagnostics() const {
-  void* mem = impl_->mem.get();
+  const Impl::Counters c = impl_->total();
   Diagnostics d;
-  check_cvode(CVodeGetNumErrTestFails(mem, &d.error_test_failures), "CVodeGetNumErrTestFails");
-  check_cvode(CVodeGetNumNonlinSolvConvFails(mem, &d.convergence_failures),
-              "CVodeGetNumNonlinSolvConvFails");
+  d.error_test_failures = c.error_tests;
+  d.convergence_failures = c.convergence;
   return d;
 }
+
+long CvodeIntegrator::switch_restarts() const { return impl_->switch_restarts; }
 
 }  // namespace seaflood::coupling

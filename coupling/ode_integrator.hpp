@@ -27,6 +27,11 @@ using OdeJacobian = std::function<void(
     double t, Eigen::Ref<const Eigen::VectorXd> y, Eigen::Ref<const Eigen::VectorXd> fy,
     Eigen::Ref<const Eigen::VectorXd> increment, Eigen::Ref<Eigen::MatrixXd> jac)>;
 
+// Switching functions of a right-hand side that is not smooth where one of them changes
+// sign (e.g. a compartment's switch from free surface to full): writes g(t, y) into g.
+using OdeSwitches = std::function<void(double t, Eigen::Ref<const Eigen::VectorXd> y,
+                                       Eigen::Ref<Eigen::VectorXd> g)>;
+
 enum class OdeMethod {
   // Variable-order (1-5) BDF with Newton iteration and a dense direct linear solver on a
   // difference-quotient Jacobian, or the caller's (OdeJacobian). The default: the Cummins system
@@ -56,6 +61,15 @@ struct OdeOptions {
   // Newton matrix does not have that structure it falls back to a dense LU. Sorted,
   // non-overlapping; empty: dense.
   std::vector<std::pair<Eigen::Index, Eigen::Index>> decoupled_blocks;
+  // Switching functions (none when switch_count is 0). The integrator locates each sign
+  // change (CVODE's root finding), calls on_switch with the state there and the direction
+  // of each function's crossing (+1 rising, -1 falling, 0 none), and restarts at that
+  // point, so that no step and no multistep history reaches across a change of the
+  // right-hand side.
+  std::size_t switch_count = 0;
+  OdeSwitches switches;
+  std::function<void(double t, const Eigen::VectorXd& y, const std::vector<int>& crossed)>
+      on_switch;
 };
 
 // The interface the motion code uses. Output times are whatever the caller asks for,
@@ -78,7 +92,8 @@ class OdeIntegrator {
   virtual void restart(const Eigen::VectorXd& y) = 0;
   virtual double time() const = 0;
   virtual const Eigen::VectorXd& state() const = 0;
-  // CVODE counters since the last (re)start.
+  // CVODE counters since the last (re)start by the caller (the restarts at switches of
+  // OdeOptions::switches are counted through).
   virtual long steps() const = 0;
   virtual long rhs_evaluations() const = 0;
 };
@@ -116,6 +131,8 @@ class CvodeIntegrator final : public OdeIntegrator {
     long convergence_failures = 0;
   };
   Diagnostics diagnostics() const;
+  // Restarts at switches (OdeOptions::switches) since the last (re)start by the caller.
+  long switch_restarts() const;
 
  private:
   struct Impl;

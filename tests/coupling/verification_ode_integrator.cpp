@@ -1,8 +1,9 @@
 // The CVODE integrator against exact solutions: exponential decay and a harmonic
 // oscillator to 1e-8, error falling with the tolerance, exact output times over a long
-// grid, restarts at non-smooth boundaries, failures that name the CVODE flag; a supplied
-// Jacobian against CVODE's difference quotients, alone and in ShipMotion (a beam-sea run,
-// a quasi-static flooding run): the same solution to the solver's tolerance.
+// grid, restarts at non-smooth boundaries and at located switches, failures that name the
+// CVODE flag; a supplied Jacobian against CVODE's difference quotients, alone and in
+// ShipMotion (a beam-sea run, a quasi-static flooding run): the same solution to the
+// solver's tolerance.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -137,6 +138,53 @@ TEST(CvodeIntegrator, RestartAtNonSmoothBoundaries) {
   ode.restart(y);
   u = 0.0;
   EXPECT_NEAR(ode.advance_to(11.0)(0), exact + 2.0, 1e-9);
+}
+
+// A tank filling at 1 m^3/s that stops when it holds 1 m^3, decaying radiation-like states
+// beside it (so the error test has more than the tank to weigh), integrated to t = 3 s in
+// one call. With the stop as a mode switched at the event y = 1 (OdeOptions::switches) the
+// integrator restarts there once and the tank holds 1 to 1e-9 (CVODE places the root to
+// ~1e-13 s; the solution is linear, so BDF is exact on it). Chosen from the trial state
+// instead (rate 1 below y = 1, 0 above), BDF's history keeps the old rate and the tank goes
+// over: printed, not tested (it is what the switches are for).
+TEST(CvodeIntegrator, SwitchRestartsWhereTheRateStops) {
+  Eigen::VectorXd y0 = Eigen::VectorXd::Zero(4);
+  y0.tail(3) << 1.0, 1.0, 1.0;
+  bool full = false;
+  auto rhs = [&full](double, Eigen::Ref<const Eigen::VectorXd> y, Eigen::Ref<Eigen::VectorXd> f) {
+    f(0) = full ? 0.0 : 1.0;
+    f.tail(3) = -Eigen::Vector3d(0.5, 2.0, 8.0).cwiseProduct(y.tail(3));
+  };
+  OdeOptions o;
+  o.switch_count = 1;
+  o.switches = [&full](double, Eigen::Ref<const Eigen::VectorXd> y, Eigen::Ref<Eigen::VectorXd> g) {
+    g(0) = full ? 1.0 : y(0) - 1.0;
+  };
+  int events = 0;
+  o.on_switch = [&](double t, const Eigen::VectorXd& y, const std::vector<int>& crossed) {
+    ++events;
+    EXPECT_EQ(crossed.at(0), 1);
+    EXPECT_NEAR(t, 1.0, 1e-9);
+    EXPECT_NEAR(y(0), 1.0, 1e-9);
+    full = true;
+  };
+  CvodeIntegrator ode(rhs, 0.0, y0, o);
+  const Eigen::VectorXd y = ode.advance_to(3.0);
+  EXPECT_EQ(events, 1);
+  EXPECT_EQ(ode.switch_restarts(), 1);
+  EXPECT_NEAR(y(0), 1.0, 1e-9);
+  EXPECT_NEAR(y(3), std::exp(-24.0), 1e-6);  // the other states go on across the restart
+  EXPECT_GT(ode.steps(), 10);                // counted through the restart
+
+  OdeOptions plain;
+  CvodeIntegrator naive(
+      [](double, Eigen::Ref<const Eigen::VectorXd> y, Eigen::Ref<Eigen::VectorXd> f) {
+        f(0) = y(0) < 1.0 ? 1.0 : 0.0;
+        f.tail(3) = -Eigen::Vector3d(0.5, 2.0, 8.0).cwiseProduct(y.tail(3));
+      },
+      0.0, y0, plain);
+  std::printf("[ measured ] tank at t = 3 s: %.12f with the switch, %.12f without\n", y(0),
+              naive.advance_to(3.0)(0));
 }
 
 TEST(CvodeIntegrator, NonFiniteRightHandSideNamesFunctionAndFlag) {
