@@ -62,6 +62,22 @@ class FloodwaterModel {
   virtual std::vector<double> state_scales() const {
     return std::vector<double>(state_size(), 1.0);
   }
+  // A model whose loads() switches between regimes (e.g. a compartment filling with a free
+  // surface, then full and pressurised) keeps the regime as a discrete mode and changes it
+  // only at events, so that loads() is smooth in the states between them (a regime chosen
+  // from the trial states themselves made CVODE's Newton iteration scatter across the jump
+  // and land on over-full states). switches() writes switch_count() functions of the
+  // state whose sign changes are the events; the ODE solver locates each one, calls
+  // switch_modes() with the direction of each crossing (+1 rising, -1 falling, 0 none; it
+  // returns whether a mode changed), and restarts there. set_modes() sets the modes from a
+  // state, at the start of a run (t, x: the ship's time and pose there).
+  virtual std::size_t switch_count() const { return 0; }
+  virtual void switches(double /*t*/, const seakeeping::Vector5d& /*x*/,
+                        Eigen::Ref<const Eigen::VectorXd> /*s*/,
+                        Eigen::Ref<Eigen::VectorXd> /*g*/) const {}
+  virtual bool switch_modes(const std::vector<int>& /*crossed*/) { return false; }
+  virtual void set_modes(double /*t*/, const seakeeping::Vector5d& /*x*/,
+                         Eigen::Ref<const Eigen::VectorXd> /*s*/) {}
 
   // x: ship displacement (sway, heave in m; roll, pitch, yaw in rad) at t, v its rate;
   // s: the model's states, sdot: their derivatives (written by the model).

@@ -7,6 +7,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include <Eigen/LU>
+
 namespace seaflood::coupling {
 
 namespace {
@@ -31,6 +33,107 @@ OpeningShape shape_of(const Opening& o) {
   s.height = o.height;
   return s;
 }
+
+// The heads of the full (pressurised) compartments `full` (indices into `head`, which holds
+// every compartment's head and is updated in place): each is at its top with a net inflow
+// <= 0, or above it with a net inflow of zero (a complementarity problem). net(n) fills n
+// with every compartment's net inflow at `head` and returns the largest opening flow;
+// `upper` bounds every head (the highest of the sea's and the other compartments').
+// Active-set Newton: the full ones above their top or pushed up by a positive inflow are
+// solved together, J dp = -net, J by differences of 1e-8 m; backtracked on the largest
+// violation and projected onto head >= top. The net inflows are monotone (each falls with
+// its own head and rises with its neighbours'), so J is a diagonally dominant M-matrix
+// and Newton converges in a few steps to round-off, where Gauss-Seidel sweeps over a chain
+// of full compartments with alike orifices converge linearly and stopped early (their
+// residual inflows, zeroed by a clamp, lost water). Those sweeps, with bisection for each,
+// remain as the fallback if Newton stalls (a kink of the flows, or a singular J).
+template <class NetInflows>
+void solve_pressurised(const std::vector<std::size_t>& full, const std::vector<double>& top,
+                       double upper, std::vector<double>& head, NetInflows&& net_of) {
+  std::vector<double> net(head.size()), trial(head.size());
+  for (const std::size_t c : full) head[c] = top[c];
+  const double tol = 1e-13 * net_of(net);
+  auto violation = [&](const std::vector<double>& n) {
+    double worst = 0.0;
+    for (const std::size_t c : full) {
+      worst = std::max(worst, head[c] > top[c] ? std::abs(n[c]) : std::max(n[c], 0.0));
+    }
+    return worst;
+  };
+  double worst = violation(net);
+  for (int it = 0; it < 40 && worst > tol; ++it) {
+    std::vector<std::size_t> act;
+    for (const std::size_t c : full) {
+      if (head[c] > top[c] || net[c] > 0.0) act.push_back(c);
+    }
+    const auto na = static_cast<Eigen::Index>(act.size());
+    Eigen::MatrixXd jac(na, na);
+    Eigen::VectorXd r(na), start(na);
+    for (Eigen::Index i = 0; i < na; ++i) {
+      r(i) = net[act[static_cast<std::size_t>(i)]];
+      start(i) = head[act[static_cast<std::size_t>(i)]];
+    }
+    for (Eigen::Index j = 0; j < na; ++j) {
+      const std::size_t cj = act[static_cast<std::size_t>(j)];
+      const double eps = 1e-8 * std::max(1.0, std::abs(head[cj]));
+      head[cj] = start(j) + eps;
+      net_of(trial);
+      head[cj] = start(j);
+      for (Eigen::Index i = 0; i < na; ++i) {
+        const std::size_t ci = act[static_cast<std::size_t>(i)];
+        jac(i, j) = (trial[ci] - net[ci]) / eps;
+      }
+    }
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(jac);
+    if (!lu.isInvertible()) break;
+    const Eigen::VectorXd step = lu.solve(-r);
+    bool better = false;
+    for (double lambda = 1.0; lambda > 1e-6; lambda *= 0.5) {
+      for (Eigen::Index i = 0; i < na; ++i) {
+        const std::size_t c = act[static_cast<std::size_t>(i)];
+        head[c] = std::clamp(start(i) + lambda * step(i), top[c], std::max(upper, top[c]));
+      }
+      net_of(trial);
+      const double v = violation(trial);
+      if (v < worst) {
+        worst = v;
+        net.swap(trial);
+        better = true;
+        break;
+      }
+    }
+    if (!better) {
+      for (Eigen::Index i = 0; i < na; ++i) head[act[static_cast<std::size_t>(i)]] = start(i);
+      break;
+    }
+  }
+  if (worst <= tol) return;
+  // Fallback: Gauss-Seidel sweeps, bisection for each (robust: a compartment's net inflow
+  // is monotone in its own head, but only like a square root).
+  for (int sweep = 0; sweep < 500; ++sweep) {
+    double change = 0.0;
+    for (const std::size_t c : full) {
+      const double old = head[c];
+      head[c] = top[c];
+      net_of(net);
+      if (net[c] > 0.0) {
+        double lo = top[c], hi = std::max(upper, top[c]);
+        for (int it = 0; it < 80 && hi - lo > 1e-13; ++it) {
+          head[c] = 0.5 * (lo + hi);
+          net_of(net);
+          (net[c] > 0.0 ? lo : hi) = head[c];
+        }
+        head[c] = 0.5 * (lo + hi);
+      }
+      change = std::max(change, std::abs(old - head[c]));
+    }
+    if (change < 1e-11) break;
+  }
+}
+
+// The volume at which a compartment counts as full (pressurised): its floodable volume, less
+// 1e-9 of it so that round-off in a state at the top does not decide.
+double full_volume(const Compartment& c) { return c.floodable_volume * (1.0 - 1e-9); }
 
 }  // namespace
 
@@ -76,10 +179,66 @@ QuasiStaticFloodwater::QuasiStaticFloodwater(const Compartments& compartments,
     }
   }
   for (const auto& o : compartments_.openings) shapes_.push_back(shape_of(o));
+  // The modes of the initial volumes (set_modes() refines them at the start of a run).
+  full_.resize(initial_.size());
+  for (std::size_t c = 0; c < initial_.size(); ++c) {
+    full_[c] = initial_[c] >= full_volume(compartments_.compartments[c]);
+  }
 }
 
 std::size_t QuasiStaticFloodwater::state_size() const {
   return compartments_.compartments.size() + compartments_.openings.size();
+}
+
+std::size_t QuasiStaticFloodwater::switch_count() const {
+  return compartments_.compartments.size();
+}
+
+void QuasiStaticFloodwater::set_modes(double t, const seakeeping::Vector5d& x,
+                                      Eigen::Ref<const Eigen::VectorXd> s) {
+  const auto nc = static_cast<Eigen::Index>(compartments_.compartments.size());
+  for (std::size_t c = 0; c < full_.size(); ++c) {
+    full_[c] = s(static_cast<Eigen::Index>(c)) >= full_volume(compartments_.compartments[c]);
+  }
+  // A full one that drains from the start (its switch already below zero) has a free surface.
+  Eigen::VectorXd g(nc);
+  switches(t, x, s, g);
+  for (std::size_t c = 0; c < full_.size(); ++c) {
+    if (full_[c] && g(static_cast<Eigen::Index>(c)) < 0.0) full_[c] = false;
+  }
+}
+
+void QuasiStaticFloodwater::switches(double t, const seakeeping::Vector5d& x,
+                                     Eigen::Ref<const Eigen::VectorXd> s,
+                                     Eigen::Ref<Eigen::VectorXd> g) const {
+  const auto nc = static_cast<Eigen::Index>(compartments_.compartments.size());
+  const bool any_full = std::find(full_.begin(), full_.end(), true) != full_.end();
+  Hydraulics h;
+  if (any_full) h = hydraulics(t, x, s.head(nc));
+  for (Eigen::Index i = 0; i < nc; ++i) {
+    const auto c = static_cast<std::size_t>(i);
+    if (!full_[c]) {
+      g(i) = s(i) - full_volume(compartments_.compartments[c]);  // rises through 0: full
+    } else {
+      // Falls through 0 when it starts to drain: the head's rise above the top while the
+      // flows balance, then (at the top) the net inflow, which turns negative.
+      g(i) = h.head[c] > h.top[c] ? h.head[c] - h.top[c] : h.net[c];
+    }
+  }
+}
+
+bool QuasiStaticFloodwater::switch_modes(const std::vector<int>& crossed) {
+  bool changed = false;
+  for (std::size_t c = 0; c < full_.size(); ++c) {
+    if (crossed[c] == 0) continue;
+    const bool filling = !full_[c] && crossed[c] > 0;
+    const bool draining = full_[c] && crossed[c] < 0;
+    if (filling || draining) {
+      full_[c] = filling;
+      changed = true;
+    }
+  }
+  return changed;
 }
 
 void QuasiStaticFloodwater::initial_state(Eigen::Ref<Eigen::VectorXd> s) const {
@@ -148,9 +307,8 @@ QuasiStaticFloodwater::Hydraulics QuasiStaticFloodwater::hydraulics(
   std::vector<double> top(comps.size());
   std::vector<bool> full(comps.size(), false);
   for (std::size_t c = 0; c < comps.size(); ++c) {
-    const double v = volumes(static_cast<Eigen::Index>(c));
     top[c] = highest_height(comps[c], frame);
-    if (v >= comps[c].floodable_volume * (1.0 - 1e-9)) {
+    if (full_[c]) {
       full[c] = true;
       h.head[c] = top[c];
     } else {
@@ -170,53 +328,45 @@ QuasiStaticFloodwater::Hydraulics QuasiStaticFloodwater::hydraulics(
   };
   auto flow = [&](std::size_t o) {
     if (!opens[o].open) return 0.0;
-    return opening_flow(shapes_[o], opens[o].discharge_coefficient, zc[o], side_head(o, 0),
-                        side_head(o, 1), options_.gravity, options_.linear_head);
-  };
-  auto net_inflow = [&](std::size_t c) {
-    double q = 0.0;
-    for (std::size_t o = 0; o < opens.size(); ++o) {
-      if (opens[o].compartment[0] == static_cast<int>(c)) q += flow(o);
-      if (opens[o].compartment[1] == static_cast<int>(c)) q -= flow(o);
-    }
+    const double q =
+        opening_flow(shapes_[o], opens[o].discharge_coefficient, zc[o], side_head(o, 0),
+                     side_head(o, 1), options_.gravity, options_.linear_head);
+    // No water leaves an empty compartment. Its head is its lowest point, which drains
+    // nothing through an opening on its boundary, but a trial state of the solver below zero
+    // could; zeroing the opening's flow, not the compartment's rate, keeps the water
+    // conserved.
+    const int donor = opens[o].compartment[q > 0.0 ? 1 : 0];
+    if (donor >= 0 && volumes(donor) <= 0.0) return 0.0;
     return q;
   };
-  // Pressurised full compartments: the heads at which the flows through each balance. A
-  // chain of full compartments (a double bottom under a full hold) couples them: each is
-  // solved by bisection (robust: the net inflow is monotone in its own head, but only like
-  // a square root, on which Newton can cycle) in Gauss-Seidel sweeps until no head moves by
-  // more than 1e-11 m; a chain converges linearly, so the sweeps are many (up to 500) when
-  // its orifices are alike.
-  for (int sweep = 0; sweep < 500; ++sweep) {
-    double change = 0.0;
-    for (std::size_t c = 0; c < comps.size(); ++c) {
-      if (!full[c]) continue;
-      const double old = h.head[c];
-      h.head[c] = top[c];
-      if (net_inflow(c) <= 0.0) {
-        change = std::max(change, std::abs(old - h.head[c]));
-        continue;  // draining, or balanced at its top
-      }
-      double hi = top[c];
-      for (std::size_t o = 0; o < opens.size(); ++o) {
-        for (int side = 0; side < 2; ++side) {
-          if (opens[o].compartment[static_cast<std::size_t>(side)] == static_cast<int>(c)) {
-            hi = std::max(hi, side_head(o, 1 - side));
-          }
-        }
-      }
-      double lo = top[c];
-      for (int it = 0; it < 80 && hi - lo > 1e-13; ++it) {
-        h.head[c] = 0.5 * (lo + hi);
-        (net_inflow(c) > 0.0 ? lo : hi) = h.head[c];
-      }
-      h.head[c] = 0.5 * (lo + hi);
-      change = std::max(change, std::abs(old - h.head[c]));
+  // Net inflow of every compartment at the present heads (one pass over the openings);
+  // returns the largest opening flow.
+  auto net_inflows = [&](std::vector<double>& net) {
+    std::fill(net.begin(), net.end(), 0.0);
+    double largest = 0.0;
+    for (std::size_t o = 0; o < opens.size(); ++o) {
+      const double q = flow(o);
+      largest = std::max(largest, std::abs(q));
+      if (opens[o].compartment[0] >= 0) net[static_cast<std::size_t>(opens[o].compartment[0])] += q;
+      if (opens[o].compartment[1] >= 0) net[static_cast<std::size_t>(opens[o].compartment[1])] -= q;
     }
-    if (change < 1e-11) break;
+    return largest;
+  };
+  std::vector<std::size_t> full_set;
+  for (std::size_t c = 0; c < comps.size(); ++c) {
+    if (full[c]) full_set.push_back(c);
+  }
+  if (!full_set.empty()) {
+    double upper = -std::numeric_limits<double>::infinity();
+    for (std::size_t o = 0; o < opens.size(); ++o) upper = std::max(upper, sea[o]);
+    for (std::size_t c = 0; c < comps.size(); ++c) upper = std::max(upper, h.head[c]);
+    solve_pressurised(full_set, top, upper, h.head, net_inflows);
   }
   h.flow.resize(opens.size());
   for (std::size_t o = 0; o < opens.size(); ++o) h.flow[o] = flow(o);
+  h.top = std::move(top);
+  h.net.assign(comps.size(), 0.0);
+  net_inflows(h.net);
   return h;
 }
 
@@ -241,18 +391,17 @@ FloodwaterLoads QuasiStaticFloodwater::loads(double t, const seakeeping::Vector5
     if (opens[o].compartment[0] >= 0) sdot(opens[o].compartment[0]) += h.flow[o];
     if (opens[o].compartment[1] >= 0) sdot(opens[o].compartment[1]) -= h.flow[o];
   }
-  // No water leaves an empty compartment or enters a full one (the solver's trial states
-  // may step slightly past the bounds).
-  for (Eigen::Index c = 0; c < nc; ++c) {
-    const double cap = comps[static_cast<std::size_t>(c)].floodable_volume;
-    if (volumes(c) <= 0.0 && sdot(c) < 0.0) sdot(c) = 0.0;
-    if (volumes(c) >= cap && sdot(c) > 0.0) sdot(c) = 0.0;
-  }
+  // Nothing is clamped: every opening's flow leaves one side and enters the other, so the
+  // water aboard is a linear invariant of the ODE, which CVODE keeps to round-off. (A clamp
+  // that zeroed a full compartment's inflow lost water wherever its balance was not
+  // converged: 2.5 L of the free barge's 195 L at rel_tol 1e-6.)
   FloodwaterLoads out;
   for (Eigen::Index c = 0; c < nc; ++c) {
     const auto& w = waters[static_cast<std::size_t>(c)];
     if (w.volume <= 0.0) continue;
-    const double m = options_.rho * w.volume;
+    // The state's volume, not the geometry's clamp at the floodable volume: a full
+    // compartment's state may stand above it by the solver's tolerance.
+    const double m = options_.rho * volumes(c);
     const Eigen::Vector3d r = frame.arm(w.centroid);
     out.force += weight_load(m, options_.gravity, r);
     if (options_.inertia) out.mass += point_mass_matrix(m, r);
@@ -289,8 +438,9 @@ std::vector<double> QuasiStaticFloodwater::outputs(double t, const seakeeping::V
     waters.push_back(compartment_water(comps[static_cast<std::size_t>(c)], frame, s(c)));
     const auto& w = waters.back();
     const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double v = std::max(s(c), 0.0);  // the state's (loads())
     out.insert(out.end(),
-               {w.volume, options_.rho * w.volume, w.level_m, w.volume > 0 ? w.centroid.x() : nan,
+               {v, options_.rho * v, w.level_m, w.volume > 0 ? w.centroid.x() : nan,
                 w.volume > 0 ? w.centroid.y() : nan, w.volume > 0 ? w.centroid.z() : nan});
   }
   const Hydraulics h = hydraulics(t, x, s.head(nc), waters);

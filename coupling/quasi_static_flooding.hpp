@@ -28,11 +28,25 @@ namespace seaflood::coupling {
 // pressure head of the incident wave at the opening's earth centre, sum of zeta_i e^{K_i Z}
 // cos(...) (Z <= 0; the linear Froude-Krylov pressure that the hull's load uses, ramped like
 // the wave loads), taken uniform over the opening; diffraction and radiation pressures and
-// the water's dynamic pressure in the compartment are left out. A compartment that is
-// full is a pressurised node: its head rises above its top until the flows through its
-// openings balance (solved by bisection, Gauss-Seidel over neighbouring full ones), so
-// water passes through a full double bottom into the hold above it. Compartments are
-// vented (no trapped air; issue 5 models that in the CFD).
+// the water's dynamic pressure in the compartment are left out.
+//
+// A compartment that is full is a pressurised node: its head rises above its top until the
+// flows through its openings balance, so water passes through a full double bottom into the
+// hold above it (water is incompressible: a full compartment takes in nothing more). The
+// heads of all full compartments are solved together, by an active-set Newton iteration
+// to round-off (solve_pressurised in the .cpp), with Gauss-Seidel bisection as its fallback.
+// Whether a compartment is full is a mode, changed only at events (switches(): the ODE
+// solver locates them and restarts there): it turns full when its volume reaches the
+// floodable volume (1e-9 short of it) and back to a free surface when its balanced head
+// comes down to its top and its net inflow turns negative. Between events the load and the
+// rates are smooth in the states. No rate is clamped: every opening's flow leaves one side
+// and enters the other, so the water aboard is conserved to round-off.
+// (Before, the regime was chosen from each trial state's volume, the heads by Gauss-Seidel
+// sweeps that stopped short, and a full compartment's inflow was clamped to zero: at
+// rel_tol 1e-6 the free box barge lost 2.5 L of its 195 L. Without the clamp, but with the
+// regime still chosen per trial state, CVODE's Newton iteration scattered across the jump
+// and a wing room of the fixed barge went 0.3% over full; docs/architecture.md.)
+// Compartments are vented (no trapped air; issue 5 models that in the CFD).
 struct QuasiStaticOptions {
   double rho = 1025.0;            // kg/m^3
   double gravity = 9.80665;       // m/s^2
@@ -57,6 +71,16 @@ class QuasiStaticFloodwater final : public FloodwaterModel {
   // Floodable volume of each compartment; for an opening's volume integral, that of the
   // larger compartment it joins.
   std::vector<double> state_scales() const override;
+  // One mode per compartment, free surface or full (the header comment), and one switch:
+  // free, its volume less the volume at which it counts as full (1e-9 short of the
+  // floodable volume); full, its head's rise above its top, or at the top its net inflow
+  // (falling through zero as it starts to drain).
+  std::size_t switch_count() const override;
+  void switches(double t, const seakeeping::Vector5d& x, Eigen::Ref<const Eigen::VectorXd> s,
+                Eigen::Ref<Eigen::VectorXd> g) const override;
+  bool switch_modes(const std::vector<int>& crossed) override;
+  void set_modes(double t, const seakeeping::Vector5d& x,
+                 Eigen::Ref<const Eigen::VectorXd> s) override;
   FloodwaterLoads loads(double t, const seakeeping::Vector5d& x, const seakeeping::Vector5d& v,
                         Eigen::Ref<const Eigen::VectorXd> s,
                         Eigen::Ref<Eigen::VectorXd> sdot) override;
@@ -69,6 +93,8 @@ class QuasiStaticFloodwater final : public FloodwaterModel {
   struct Hydraulics {
     std::vector<double> flow;
     std::vector<double> head;
+    std::vector<double> top;  // m, earth: each compartment's highest point
+    std::vector<double> net;  // m^3/s: each compartment's net inflow
   };
   Hydraulics hydraulics(double t, const seakeeping::Vector5d& x,
                         Eigen::Ref<const Eigen::VectorXd> volumes) const;
@@ -85,6 +111,7 @@ class QuasiStaticFloodwater final : public FloodwaterModel {
   std::vector<double> initial_;
   QuasiStaticOptions options_;
   std::vector<OpeningShape> shapes_;
+  std::vector<bool> full_;  // the modes: full (pressurised) or free surface
 };
 
 // The pressure head (m) of the linear incident wave at the earth point `earth` and time t,

@@ -505,6 +505,17 @@ ShipMotionResult ShipMotion::run(const ShipMotionInitial& initial, double t_end,
                  Eigen::Ref<const Eigen::VectorXd> fy, Eigen::Ref<const Eigen::VectorXd> inc,
                  Eigen::Ref<Eigen::MatrixXd> j) { jacobian(t, y, fy, inc, j); };
   }
+  if (floodwater_.switch_count() > 0) {
+    const auto fo = static_cast<Eigen::Index>(flood_offset_);
+    ode_options.switch_count = floodwater_.switch_count();
+    ode_options.switches = [this, fo, nw](double t, Eigen::Ref<const Eigen::VectorXd> y,
+                                          Eigen::Ref<Eigen::VectorXd> g) {
+      floodwater_.switches(t, y.head<kDofs>(), y.segment(fo, nw), g);
+    };
+    ode_options.on_switch = [this](double, const Eigen::VectorXd&, const std::vector<int>& c) {
+      floodwater_.switch_modes(c);
+    };
+  }
   const bool coupled = floodwater_.coupling_step() > 0.0;
   if (checkpoint != nullptr && !coupled) {
     throw std::invalid_argument("ShipMotion::run: checkpoints are for coupled runs (CFD)");
@@ -517,6 +528,10 @@ ShipMotionResult ShipMotion::run(const ShipMotionInitial& initial, double t_end,
   }
   const double t_start =
       resume != nullptr ? static_cast<double>(resume->step) * floodwater_.coupling_step() : 0.0;
+  {
+    const Eigen::VectorXd& ys = resume != nullptr ? resume->y : y0;
+    floodwater_.set_modes(t_start, ys.head<kDofs>(), ys.tail(nw));
+  }
   CvodeIntegrator ode([this](double t, Eigen::Ref<const Eigen::VectorXd> y,
                              Eigen::Ref<Eigen::VectorXd> ydot) { rhs(t, y, ydot); },
                       t_start, resume != nullptr ? resume->y : y0, ode_options, std::move(jac));

@@ -59,7 +59,8 @@ QuasiStaticOptions options() {
 }
 
 // Integrates the model's states with the ship held at pose x (every DOF frozen): the
-// model's own derivatives, CVODE BDF at rel_tol 1e-8, abs_tol 1e-12 m^3.
+// model's own derivatives, CVODE BDF at rel_tol 1e-8, abs_tol 1e-12 m^3, with its modes
+// set and switched at its events as ShipMotion does.
 struct FixedShipRun {
   QuasiStaticFloodwater& model;
   Vector5d x = Vector5d::Zero();
@@ -67,10 +68,17 @@ struct FixedShipRun {
   FixedShipRun(QuasiStaticFloodwater& m, const Vector5d& pose) : model(m), x(pose) {
     Eigen::VectorXd s0(static_cast<Eigen::Index>(m.state_size()));
     m.initial_state(s0);
+    m.set_modes(0.0, x, s0);
     OdeOptions o;
     o.rel_tol = 1e-8;
     o.abs_tol = 1e-12;
     o.max_steps = 1000000;
+    o.switch_count = m.switch_count();
+    o.switches = [this](double t, Eigen::Ref<const Eigen::VectorXd> s,
+                        Eigen::Ref<Eigen::VectorXd> g) { model.switches(t, x, s, g); };
+    o.on_switch = [this](double, const Eigen::VectorXd&, const std::vector<int>& crossed) {
+      model.switch_modes(crossed);
+    };
     ode = std::make_unique<CvodeIntegrator>(
         [this](double t, Eigen::Ref<const Eigen::VectorXd> s, Eigen::Ref<Eigen::VectorXd> sd) {
           model.loads(t, x, Vector5d::Zero(), s, sd);
@@ -126,23 +134,24 @@ TEST(QuasiStaticFlooding, BoxFillsByBernoulliClosedForm) {
   EXPECT_NEAR(s(1), s(0), 1e-9 * s(0));
 }
 
-// (b) Two boxes of different areas (A_a = 0.2, A_b = 0.08 m^2) joined by a vertical opening
-// 50 mm wide from the floor up to 20 mm, no sea: a starts at 0.8 m, b at 0.2 m, so the
-// opening stays submerged on both sides and Q = Cd A_o sqrt(2 g dh) exactly. Then
-// sqrt(dh(t)) = sqrt(dh0) - Cd A_o sqrt(2g) (1/A_a + 1/A_b) t / 2, the levels meet at the
-// level that holds the total volume, and the total volume is a sum of two states whose
+// (b) Two boxes of different areas (A_a = 0.2, A_b = 0.08 m^2, 1 m high) joined by a
+// vertical opening 50 mm wide from the floor up to 20 mm, no sea: a starts at h_a, b at
+// 0.2 m, so the opening stays submerged on both sides and Q = Cd A_o sqrt(2 g dh) exactly.
+// Then sqrt(dh(t)) = sqrt(dh0) - Cd A_o sqrt(2g) (1/A_a + 1/A_b) t / 2, the levels meet at
+// the level that holds the total volume, and the total volume is a sum of two states whose
 // rates cancel: conserved to 1e-12 relative (round-off of the solver's linear algebra).
 // Level tolerance 1e-7 m as in (a).
-TEST(QuasiStaticFlooding, TwoCompartmentsLevelOut) {
+namespace {
+void check_two_boxes_level_out(double ha) {
   Compartments cs;
   cs.compartments.push_back(box("A", {-0.2, -0.25, 0.0}, {0.2, 0.25, 1.0}));
   cs.compartments.push_back(box("B", {0.2, -0.1, 0.0}, {0.6, 0.1, 1.0}));
   cs.openings.push_back(opening("a_b", 0, 1, OpeningKind::kVertical, {0.2, 0.0, 0.01}, 0.05, 0.02));
   const double aa = 0.2, ab = 0.08, ao = 0.05 * 0.02, cd = 0.6;
-  const double va = aa * 0.8, vb = ab * 0.2, total = va + vb;
+  const double va = aa * ha, vb = ab * 0.2, total = va + vb;
   QuasiStaticFloodwater model(cs, {va, vb}, options());
   const double k = cd * ao * std::sqrt(2.0 * kG) * (1.0 / aa + 1.0 / ab) / 2.0;
-  const double dh0 = 0.6, t_star = std::sqrt(dh0) / k;
+  const double dh0 = ha - 0.2, t_star = std::sqrt(dh0) / k;
   FixedShipRun run(model, Vector5d::Zero());
   for (int i = 1; i <= 10; ++i) {
     const double t = 0.98 * t_star * i / 10.0;
@@ -159,6 +168,16 @@ TEST(QuasiStaticFlooding, TwoCompartmentsLevelOut) {
   EXPECT_NEAR(head_of(cs.compartments[1], s(1)), level - kDraft, 1e-6);
   EXPECT_NEAR(s(0) + s(1), total, 1e-12 * total);
 }
+}  // namespace
+
+TEST(QuasiStaticFlooding, TwoCompartmentsLevelOut) { check_two_boxes_level_out(0.8); }
+
+// (b') The same with a full at the start: it drains from the first instant, so it must
+// start with a free surface at its top (set_modes), not as a pressurised node held at its
+// top, whose level would not fall.
+TEST(QuasiStaticFlooding, FullCompartmentThatDrainsHasAFreeSurface) {
+  check_two_boxes_level_out(1.0);
+}
 
 // (c) A full double bottom DB (0.15 m deep) with a bottom opening A1 to the sea and a deck
 // opening A2 up into an empty hold H above it. The full DB is a pressurised node: its head
@@ -166,9 +185,9 @@ TEST(QuasiStaticFlooding, TwoCompartmentsLevelOut) {
 // pair acts as one orifice of area A_e, 1/A_e^2 = 1/A1^2 + 1/A2^2, between the sea and the
 // hold (h the hold's surface, its floor at the deck opening while dry). The hold then fills
 // by the closed form of (a) with A_e, and ends at the sea level; the DB stays full. Level
-// tolerance 1e-7 m as in (a) (the bisection's head tolerance, 1e-10 m, adds nothing
-// visible); a full DB held at its top head (no pressurisation) passes no water at all, and
-// one that used A1 or A2 alone misses the level by centimetres.
+// tolerance 1e-7 m as in (a) (the Newton balance of the heads is exact to round-off); a
+// full DB held at its top head (no pressurisation) passes no water at all, and one that
+// used A1 or A2 alone misses the level by centimetres.
 TEST(QuasiStaticFlooding, WaterPassesThroughFullDoubleBottom) {
   Compartments cs;
   cs.compartments.push_back(box("DB", {-0.2, -0.25, 0.0}, {0.2, 0.25, 0.15}));
@@ -195,20 +214,24 @@ TEST(QuasiStaticFlooding, WaterPassesThroughFullDoubleBottom) {
     EXPECT_NEAR(h.flow[0], cd * ae * std::sqrt(2.0 * kG * (hs - h0)), 1e-8 * h.flow[0]);
   }
   FixedShipRun run(model, Vector5d::Zero());
+  double worst_full = 0.0, worst_balance = 0.0;
   for (int i = 1; i <= 10; ++i) {
     const double t = 0.98 * t_star * i / 10.0;
     const auto& s = run.at(t);
     const double r = std::sqrt(hs - h0) - k * t;
+    worst_full = std::max(worst_full, std::abs(s(0) - cap) / cap);
+    worst_balance = std::max(worst_balance, std::abs(s(2) - s(1) - (s(0) - cap)) / s(1));
     EXPECT_NEAR(head_of(cs.compartments[1], s(1)), hs - r * r, 1e-7) << "t = " << t;
     // Full to the solver's tolerance (rel_tol 1e-8 of the state per step; 1e-7 allowed):
     // its rate is zero only through the pressurised balance.
     EXPECT_NEAR(s(0), cap, 1e-7 * cap) << "the double bottom stays full";
-    // What came in from the sea is in the double bottom or went on to the hold. A linear
-    // invariant of the ODE but for the model's clamp, which zeroes the inflow of a
-    // compartment a trial state put above its capacity and not the openings' flows; that
-    // leak is bounded by the DB's overshoot (solver tolerance): measured 6e-10, allowed 1e-8.
-    EXPECT_NEAR(s(2), s(1) + (s(0) - cap), 1e-8 * s(1)) << "volume balance";
+    // What came in from the sea is in the double bottom or went on to the hold: a linear
+    // invariant of the ODE (every opening's flow leaves one side and enters the other, and
+    // nothing is clamped), which CVODE keeps to round-off; 1e-12 allowed.
+    EXPECT_NEAR(s(2), s(1) + (s(0) - cap), 1e-12 * s(1)) << "volume balance";
   }
+  std::printf("[ measured ] full double bottom: volume off by %.1e of it, balance %.1e\n",
+              worst_full, worst_balance);
   const auto& s = run.at(1.5 * t_star);
   EXPECT_NEAR(head_of(cs.compartments[1], s(1)), hs, 1e-6);
 }
@@ -326,24 +349,21 @@ BargeRun run_barge(bool free, double end) {
 // case 01 openings). Every compartment reachable from the sea through open openings ends at
 // the outside level: the ones whose deckhead is below 0.5 m full, R22 and R12 (floors at
 // 0.47 m) with their surfaces at 0.5 m. Levels to 1e-4 m after 900 s: the last approach is
-// the square-root law of (a) (finite time, ~650 s here), and 1e-4 m is ten times the level
-// the solver's rel_tol 1e-7 leaves in the volumes' last steps; a path that did not conduct
-// (e.g. R11 -> R12 through the full, pressurised R11) leaves R12 at 0.47 m. DB1 floods too
-// through the 20 mm pipe from DB2: the model vents every compartment, while in the
-// experiment DB1 was airtight and only half filled (Sec. 8.1, 8.3): a known limit (no air).
-// DISABLED: 63 s on the shared 2-core machine (the solver crawls through the last
-// square-root approach of eight compartments, most of them full and pressurised), far over
-// the suite's 15 s; run with --gtest_also_run_disabled_tests. Measured: R12 and R22 at
-// 0.4999968 / 0.4999969 m after 900 s (pass); the damage opening's volume 0.24215 m^3 against
-// 0.23999 m^3 of water aboard (FAILS: 0.9%, the clamp of over-full compartments, see
-// docs/validation/flooding-quasistatic.md).
+// the square-root law of (a) (finite time, ~650 s here), and 1e-4 m is a hundred times the
+// level the solver's rel_tol 1e-6 leaves in the volumes' last steps; a path that did not
+// conduct (e.g. R11 -> R12 through the full, pressurised R11) leaves R12 at 0.47 m. DB1
+// floods too through the 20 mm pipe from DB2: the model vents every compartment, while in
+// the experiment DB1 was airtight and only half filled (Sec. 8.1, 8.3): a known limit (no
+// air). A full compartment stops at the volume the solver's root finding puts at its switch
+// to full (the state's interpolant there, within 10 x rel_tol of its volume; measured up to
+// 1.5e-7); the water aboard equals what came through the damage to round-off (no clamp).
 TEST(QuasiStaticFlooding, BoxBargeFixedEndsAtOutsideLevel) {
   const auto r = run_barge(false, 900.0);
   for (const char* full : {"DB1", "DB2", "R11", "R21", "R21P", "R21S"}) {
     const int k = r.setup().compartments->index_of(full);
     const double cap =
         r.setup().compartments->compartments[static_cast<std::size_t>(k)].floodable_volume;
-    EXPECT_NEAR(r.value(std::string(full) + ".volume_m3"), cap, 1e-9 * cap) << full;
+    EXPECT_NEAR(r.value(std::string(full) + ".volume_m3"), cap, 1e-5 * cap) << full;
   }
   for (const char* top : {"R12", "R22"}) {
     const double level = r.value(std::string(top) + ".level_m");
@@ -354,20 +374,23 @@ TEST(QuasiStaticFlooding, BoxBargeFixedEndsAtOutsideLevel) {
   double total = 0.0;
   for (const auto& c : r.setup().compartments->compartments)
     total += r.value(c.name + ".volume_m3");
-  // Exact but for the model's clamp of over-full trial states (it zeroes a compartment's
-  // inflow, not the openings' flows): bounded by the solver's overshoot, rel_tol 1e-7 of
-  // the volumes per step; measured 5.5e-7.
-  EXPECT_NEAR(r.value("damage_case01_db2_bottom.volume_m3"), total, 1e-5 * total);
+  // A linear invariant of the ODE (nothing is clamped), kept but for the round-off that the
+  // Newton iterations' difference-quotient Jacobian brings in: measured 7e-12, 1e-10 allowed.
+  std::printf("[ measured ] fixed barge: water aboard %.12f m^3, through the damage %.12f m^3\n",
+              total, r.value("damage_case01_db2_bottom.volume_m3"));
+  EXPECT_NEAR(r.value("damage_case01_db2_bottom.volume_m3"), total, 1e-10 * total);
 }
 
 // (d) The same floating in heave, roll and pitch: it sinks as the water comes in and comes
 // to rest at the flooded equilibrium of find_equilibrium (every reachable compartment at
-// the outside level, the lost-buoyancy condition). The run must end within 1 mm of that
+// the outside level, the lost-buoyancy condition). The run must end within 0.1 mm of that
 // draft and 0.05 deg of its heel and trim: the radiation damping of the 4 m barge brings
 // its heave and pitch to rest within seconds, and the residual is the flooding's last
-// slow approach and the roll transient left by the asymmetric R11/R21 inflow.
-// DISABLED: 109 s (as above). Measured at 900 s: heave -0.088245 m against the flooded
-// equilibrium's -0.088235 m (draft 0.58824 m), roll and pitch 0.0000 deg (pass).
+// slow approach (levels within 1e-4 m, as in the fixed case, over rooms of a tenth of the
+// waterplane) and the roll transient left by the asymmetric R11/R21 inflow. Measured at
+// 900 s: heave -0.0882352 m against the flooded equilibrium's -0.0882352 m (draft
+// 0.58824 m), roll and pitch 0.0000 deg; 0.9 s wall (109 s before the modes of the
+// compartments were switched at events: the solver crawled across their switches).
 TEST(QuasiStaticFlooding, BoxBargeFreeEndsAtFloodedEquilibrium) {
   const auto r = run_barge(true, 900.0);
   FloodedCondition fc = r.setup().flood;
@@ -378,12 +401,12 @@ TEST(QuasiStaticFlooding, BoxBargeFreeEndsAtFloodedEquilibrium) {
   using seaflood::seakeeping::Pitch;
   using seaflood::seakeeping::Roll;
   std::printf(
-      "[ measured ] free barge, t = %.0f s: heave %.6f m (equilibrium %.6f, draft %.5f m), "
+      "[ measured ] free barge, t = %.0f s: heave %.7f m (equilibrium %.7f, draft %.5f m), "
       "roll %.4f deg (%.4f), pitch %.4f deg (%.4f)\n",
       r.last.t, r.last.x(Heave), eq.x(Heave), eq.draft, r.last.x(Roll) / deg, eq.x(Roll) / deg,
       r.last.x(Pitch) / deg, eq.x(Pitch) / deg);
   EXPECT_LT(eq.x(Heave), -0.02) << "the flooded barge sinks";
-  EXPECT_NEAR(r.last.x(Heave), eq.x(Heave), 1e-3);
+  EXPECT_NEAR(r.last.x(Heave), eq.x(Heave), 1e-4);
   EXPECT_NEAR(r.last.x(Roll), eq.x(Roll), 0.05 * deg);
   EXPECT_NEAR(r.last.x(Pitch), eq.x(Pitch), 0.05 * deg);
 }
