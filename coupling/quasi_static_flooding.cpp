@@ -305,15 +305,11 @@ QuasiStaticFloodwater::Hydraulics QuasiStaticFloodwater::hydraulics(
   Hydraulics h;
   h.head.resize(comps.size());
   std::vector<double> top(comps.size());
-  std::vector<bool> full(comps.size(), false);
+  std::vector<std::size_t> full_set;
   for (std::size_t c = 0; c < comps.size(); ++c) {
     top[c] = highest_height(comps[c], frame);
-    if (full_[c]) {
-      full[c] = true;
-      h.head[c] = top[c];
-    } else {
-      h.head[c] = waters[c].head;
-    }
+    if (full_[c]) full_set.push_back(c);
+    h.head[c] = full_[c] ? top[c] : waters[c].head;
   }
   // Opening centres (earth) and the sea heads there.
   std::vector<double> zc(opens.size()), sea(opens.size());
@@ -352,10 +348,6 @@ QuasiStaticFloodwater::Hydraulics QuasiStaticFloodwater::hydraulics(
     }
     return largest;
   };
-  std::vector<std::size_t> full_set;
-  for (std::size_t c = 0; c < comps.size(); ++c) {
-    if (full[c]) full_set.push_back(c);
-  }
   if (!full_set.empty()) {
     double upper = -std::numeric_limits<double>::infinity();
     for (std::size_t o = 0; o < opens.size(); ++o) upper = std::max(upper, sea[o]);
@@ -363,10 +355,15 @@ QuasiStaticFloodwater::Hydraulics QuasiStaticFloodwater::hydraulics(
     solve_pressurised(full_set, top, upper, h.head, net_inflows);
   }
   h.flow.resize(opens.size());
-  for (std::size_t o = 0; o < opens.size(); ++o) h.flow[o] = flow(o);
-  h.top = std::move(top);
   h.net.assign(comps.size(), 0.0);
-  net_inflows(h.net);
+  for (std::size_t o = 0; o < opens.size(); ++o) {
+    h.flow[o] = flow(o);
+    if (opens[o].compartment[0] >= 0)
+      h.net[static_cast<std::size_t>(opens[o].compartment[0])] += h.flow[o];
+    if (opens[o].compartment[1] >= 0)
+      h.net[static_cast<std::size_t>(opens[o].compartment[1])] -= h.flow[o];
+  }
+  h.top = std::move(top);
   return h;
 }
 
@@ -384,12 +381,9 @@ FloodwaterLoads QuasiStaticFloodwater::loads(double t, const seakeeping::Vector5
     waters.push_back(compartment_water(comps[static_cast<std::size_t>(c)], frame, volumes(c)));
   }
   const Hydraulics h = hydraulics(t, x, volumes, waters);
-  sdot.setZero();
+  for (Eigen::Index c = 0; c < nc; ++c) sdot(c) = h.net[static_cast<std::size_t>(c)];
   for (std::size_t o = 0; o < opens.size(); ++o) {
-    const auto io = static_cast<Eigen::Index>(o);
-    sdot(nc + io) = h.flow[o];
-    if (opens[o].compartment[0] >= 0) sdot(opens[o].compartment[0]) += h.flow[o];
-    if (opens[o].compartment[1] >= 0) sdot(opens[o].compartment[1]) -= h.flow[o];
+    sdot(nc + static_cast<Eigen::Index>(o)) = h.flow[o];
   }
   // Nothing is clamped: every opening's flow leaves one side and enters the other, so the
   // water aboard is a linear invariant of the ODE, which CVODE keeps to round-off. (A clamp
