@@ -28,9 +28,10 @@ struct FloodwaterLoads {
 // A model may own ODE states (e.g. the water volume of each compartment), integrated with
 // the ship's by the same CVODE solver: ShipMotion appends them to its state vector, asks
 // for their initial values and passes their current values and derivative slots to
-// loads(). loads() must be a function of its arguments (the ODE solver calls it at trial
-// states, not in time order); a model with a solver of its own (CFD) advances it between
-// coupling steps instead and keeps no ODE states.
+// loads(). loads() must be a function of its arguments and of its modes, which change only
+// at events (switch_modes below): the ODE solver calls it at trial states, not in time
+// order. A model with a solver of its own (CFD) advances it between coupling steps instead
+// and keeps no ODE states.
 // The ship's motion at one instant, as a model with its own solver needs it: displacement,
 // velocity and acceleration of the 5 DOFs (m, rad; /s; /s^2).
 struct ShipKinematics {
