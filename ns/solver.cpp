@@ -257,9 +257,7 @@ FrameMotion Solver::frame_motion(double time) const {
 void Solver::step(double max_step) {
   const RectilinearGrid& grid = case_.grid;
   // 1. Time step from the cell Courant limit, Eq. (5.15).
-  const double dt = std::min(
-      {max_step, choose_time_step(grid, faces_, fields_.velocity, case_.fluids, case_.time_step),
-       vent_step_limit()});
+  const double dt = std::min(max_step, step_limit());
   // 2. Volume fraction, Eq. (5.3), with the divergence-free velocity of the last step
   // (inflow through a hydrostatic side carries the outside water below its level).
   open_values_ = open_boundary_values();
@@ -296,9 +294,18 @@ void Solver::step(double max_step) {
   }
 }
 
+double Solver::step_limit() const {
+  return std::min(
+      choose_time_step(case_.grid, faces_, fields_.velocity, case_.fluids, case_.time_step),
+      vent_step_limit());
+}
+
 void Solver::advance_to(double end_time) {
   // A step shorter than 1e-12 s is not worth taking (round-off of the time sum).
-  while (time_ < end_time - 1e-12) step(end_time - time_);
+  while (time_ < end_time - 1e-12) {
+    const double left = end_time - time_, limit = step_limit();
+    step(left > limit && left < 2.0 * limit ? 0.5 * left : left);
+  }
 }
 
 }  // namespace seaflood::ns
