@@ -254,10 +254,11 @@ FrameMotion Solver::frame_motion(double time) const {
   return still;
 }
 
-void Solver::step(double max_step) {
+void Solver::step(double max_step) { take_step(std::min(max_step, step_limit())); }
+
+void Solver::take_step(double dt) {
   const RectilinearGrid& grid = case_.grid;
-  // 1. Time step from the cell Courant limit, Eq. (5.15).
-  const double dt = std::min(max_step, step_limit());
+  // 1. The time step dt: from the cell Courant limit, Eq. (5.15) (step_limit), or less.
   // 2. Volume fraction, Eq. (5.3), with the divergence-free velocity of the last step
   // (inflow through a hydrostatic side carries the outside water below its level).
   open_values_ = open_boundary_values();
@@ -304,7 +305,7 @@ void Solver::advance_to(double end_time) {
   // A step shorter than 1e-12 s is not worth taking (round-off of the time sum).
   while (time_ < end_time - 1e-12) {
     const double left = end_time - time_, limit = step_limit();
-    step(left > limit && left < 2.0 * limit ? 0.5 * left : left);
+    take_step(left > limit && left < 2.0 * limit ? 0.5 * left : std::min(left, limit));
   }
 }
 

@@ -102,6 +102,8 @@ class Solver {
   double vent_step_limit() const;
   // The step step() takes when nothing caps it: the Courant limit (Eq. 5.15), the vents'.
   double step_limit() const;
+  // One step of exactly dt (at most step_limit()).
+  void take_step(double dt);
   void clip_compressed_cells();
 
   NsCase case_;
