@@ -27,7 +27,8 @@ ns::BoundaryKind boundary_kind(const core::TomlTable& t, const std::string& key)
   if (name == "free_slip") return ns::BoundaryKind::kFreeSlipWall;
   if (name == "atmosphere") return ns::BoundaryKind::kAtmosphere;
   if (name == "hydrostatic") return ns::BoundaryKind::kHydrostatic;
-  t.fail(key, "unknown boundary '" + name + "' (no_slip | free_slip | atmosphere | hydrostatic)");
+  t.fail(key, "unknown boundary '" + name +
+                  "' (no_slip | free_slip | atmosphere | hydrostatic | stream)");
 }
 
 const char* boundary_name(ns::BoundaryKind k) {
@@ -183,12 +184,23 @@ TankScenario read_tank_scenario(const std::filesystem::path& file,
   }
   if (const auto b = root.optional_table("boundaries")) {
     for (int k = 0; k < 6; ++k) {
-      if (b->has(kSideKeys[k])) s.boundaries.kind[k] = boundary_kind(*b, kSideKeys[k]);
+      if (b->has(kSideKeys[k])) {
+        // "stream": a hydrostatic side whose normal velocity is the uniform stream's
+        // (stream_velocity_m_s; ns/boundary_conditions.hpp).
+        if (b->string(kSideKeys[k]) == "stream") {
+          s.boundaries.kind[k] = ns::BoundaryKind::kHydrostatic;
+          s.boundaries.stream[static_cast<std::size_t>(k)] = true;
+        } else {
+          s.boundaries.kind[k] = boundary_kind(*b, kSideKeys[k]);
+        }
+      }
       // A hydrostatic side takes its still-water level from "<side>_level" (z, m).
       const std::string level_key = std::string(kSideKeys[k]) + "_level";
       const bool hydrostatic = s.boundaries.kind[k] == ns::BoundaryKind::kHydrostatic;
       if (hydrostatic && k >= 4) {
-        b->fail(kSideKeys[k], "a hydrostatic side is an x or y side (the top is \"atmosphere\")");
+        b->fail(kSideKeys[k],
+                "a hydrostatic or stream side is an x or y side (the top is "
+                "\"atmosphere\")");
       }
       if (hydrostatic && !b->has(level_key)) {
         b->fail(kSideKeys[k],
@@ -203,6 +215,21 @@ TankScenario read_tank_scenario(const std::filesystem::path& file,
         }
         s.boundaries.level[k] = level;
       }
+    }
+    if (s.boundaries.has_stream()) {
+      if (!b->has("stream_velocity_m_s")) {
+        b->fail("stream_velocity_m_s", "a stream side needs the stream's velocity [u, v] (m/s)");
+      }
+      const auto u = b->numbers("stream_velocity_m_s");
+      if (u.size() != 2 || !std::isfinite(u[0]) || !std::isfinite(u[1])) {
+        b->fail("stream_velocity_m_s", "expected [u, v]: the stream's velocity along x and y, m/s");
+      }
+      s.boundaries.stream_velocity = {u[0], u[1], 0.0};
+      s.boundaries.stream_ramp = b->number_or("stream_ramp_s", 0.0);
+      if (!(s.boundaries.stream_ramp >= 0.0)) b->fail("stream_ramp_s", "a ramp time >= 0 s");
+    } else if (b->has("stream_velocity_m_s") || b->has("stream_ramp_s")) {
+      b->fail(b->has("stream_velocity_m_s") ? "stream_velocity_m_s" : "stream_ramp_s",
+              "only a case with a \"stream\" side has a stream");
     }
     // The pressure that inflow through an open side meets (ns/boundary_conditions.hpp).
     const auto inflow = b->string_or("open_inflow", "total_pressure");
@@ -770,10 +797,18 @@ std::string resolved_toml(const TankScenario& s) {
     << "[boundaries]\n";
   for (int k = 0; k < 6; ++k) {
     if (two_d && (k == 2 || k == 3)) continue;
-    o << kSideKeys[k] << " = \"" << boundary_name(s.boundaries.kind[k]) << "\"\n";
+    o << kSideKeys[k] << " = \""
+      << (s.boundaries.stream[static_cast<std::size_t>(k)] ? "stream"
+                                                           : boundary_name(s.boundaries.kind[k]))
+      << "\"\n";
     if (s.boundaries.kind[k] == ns::BoundaryKind::kHydrostatic) {
       o << kSideKeys[k] << "_level = " << s.boundaries.level[k] << "  # m, still-water level\n";
     }
+  }
+  if (s.boundaries.has_stream()) {
+    o << "stream_velocity_m_s = [" << s.boundaries.stream_velocity[0] << ", "
+      << s.boundaries.stream_velocity[1] << "]   # the uniform stream, m/s\n"
+      << "stream_ramp_s = " << s.boundaries.stream_ramp << "\n";
   }
   o << "open_inflow = \""
     << (s.boundaries.inflow == ns::OpenInflow::kStatic ? "static" : "total_pressure")

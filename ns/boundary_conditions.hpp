@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <limits>
 
 namespace seaflood::ns {
@@ -46,6 +47,17 @@ struct DomainBoundaries {
   std::array<double, 6> level;
   // The pressure inflow meets on every open side.
   OpenInflow inflow = OpenInflow::kTotalPressure;
+  // A uniform stream through the domain (thesis Sec. 6.1.6: a ship at forward speed U0 seen
+  // from its own frame meets the sea as the stream (-U0, 0, 0)). A stream side is a
+  // hydrostatic side (its level gives the water fraction that enters, and the pressure the
+  // monitors read) whose faces' normal velocity is prescribed: the stream's component along
+  // the side's axis, ramped up from zero by (1 - cos(pi t / stream_ramp)) / 2 over
+  // [0, stream_ramp] (0: from the first step). The projection takes these faces as given
+  // fluxes (Neumann), so a domain with stream sides needs another open side or an
+  // atmospheric top to fix its pressure.
+  std::array<bool, 6> stream{};
+  std::array<double, 3> stream_velocity{0.0, 0.0, 0.0};  // m/s, grid axes
+  double stream_ramp = 0.0;                              // s
 
   DomainBoundaries() { level.fill(std::numeric_limits<double>::quiet_NaN()); }
 
@@ -55,6 +67,22 @@ struct DomainBoundaries {
   void set_hydrostatic(Side side, double water_level) {
     kind[static_cast<int>(side)] = BoundaryKind::kHydrostatic;
     level[static_cast<int>(side)] = water_level;
+  }
+  // Makes `side` a hydrostatic side with the level z = water_level that the stream crosses.
+  void set_stream(Side side, double water_level) {
+    set_hydrostatic(side, water_level);
+    stream[static_cast<int>(side)] = true;
+  }
+  bool has_stream() const {
+    for (bool s : stream)
+      if (s) return true;
+    return false;
+  }
+  // The stream's velocity at time t (the ramp applied), m/s.
+  double stream_factor(double t) const {
+    if (stream_ramp <= 0.0 || t >= stream_ramp) return 1.0;
+    if (t <= 0.0) return 0.0;
+    return 0.5 * (1.0 - std::cos(3.14159265358979323846 * t / stream_ramp));
   }
   bool has_atmosphere() const {
     for (auto k : kind)

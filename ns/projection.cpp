@@ -8,7 +8,8 @@
 namespace seaflood::ns {
 
 PressureProjection::PressureProjection(const RectilinearGrid& grid, const FaceTopology& faces,
-                                       std::unique_ptr<PressureSolver> solver)
+                                       std::unique_ptr<PressureSolver> solver,
+                                       const std::array<bool, 6>& prescribed_sides)
     : grid_(grid), solver_(std::move(solver)) {
   row_of_cell_.assign(static_cast<size_t>(grid.cell_count()), -1);
   for (int c = 0; c < grid.cell_count(); ++c) {
@@ -31,9 +32,13 @@ PressureProjection::PressureProjection(const RectilinearGrid& grid, const FaceTo
                 -1,
                 -1,
                 -1,
-                -1};
+                -1,
+                false};
     const int ia = of.ijk[of.axis];
-    if (of.kind == FaceKind::kInterior) {
+    if (of.kind != FaceKind::kInterior &&
+        prescribed_sides[static_cast<std::size_t>(side_index(of.axis, of.lower >= 0))]) {
+      e.prescribed = true;  // its flux only: no coefficient, no Dirichlet pressure
+    } else if (of.kind == FaceKind::kInterior) {
       e.distance = grid.centres(of.axis)[ia] - grid.centres(of.axis)[ia - 1];
       triplets.emplace_back(e.lower_row, e.upper_row, 0.0);
       triplets.emplace_back(e.upper_row, e.lower_row, 0.0);
@@ -89,7 +94,7 @@ PressureProjection::PressureProjection(const RectilinearGrid& grid, const FaceTo
   }
   std::vector<char> open_component(static_cast<size_t>(components), 0);
   for (const FaceEntry& e : entries_) {
-    if (e.lower_row < 0 || e.upper_row < 0) {
+    if ((e.lower_row < 0 || e.upper_row < 0) && !e.prescribed) {
       open_component[component_of_row_[e.lower_row >= 0 ? e.lower_row : e.upper_row]] = 1;
     }
   }
@@ -119,8 +124,13 @@ void PressureProjection::assemble(const MixtureProperties& mixture, double dt,
   const double inverse_dt = 1.0 / dt;
   for (const FaceEntry& e : entries_) {
     // Coefficient A_f / (rho_f d) of -div((1/rho_f) grad p) and the flux u*_f A_f.
-    const double coefficient = e.area / (mixture.face_density[e.axis][e.face] * e.distance);
     const double flux = velocity[e.axis][e.face] * e.area;
+    if (e.prescribed) {
+      rhs_[e.lower_row >= 0 ? e.lower_row : e.upper_row] +=
+          (e.lower_row >= 0 ? -flux : flux) * inverse_dt;
+      continue;
+    }
+    const double coefficient = e.area / (mixture.face_density[e.axis][e.face] * e.distance);
     if (e.lower_row >= 0) {
       values[e.lower_diag] += coefficient;
       rhs_[e.lower_row] -= flux * inverse_dt;  // outflow of the lower cell
@@ -233,6 +243,7 @@ void PressureProjection::project(const MixtureProperties& mixture, double dt,
   }
   // u = u* - dt / rho_f grad p on every non-wall face (p = 0 beyond an open face).
   for (const FaceEntry& e : entries_) {
+    if (e.prescribed) continue;
     const double p_lower = e.lower_row >= 0 ? solution_[e.lower_row] : 0.0;
     const double p_upper = e.upper_row >= 0 ? solution_[e.upper_row] : 0.0;
     velocity[e.axis][e.face] -=

@@ -62,8 +62,12 @@ struct AirTerms {
 // outside pressure, then fixes the level and the matrix is already nonsingular.
 class PressureProjection {
  public:
+  // prescribed_sides: the sides whose open faces carry a given velocity (a stream side,
+  // boundary_conditions.hpp): their flux enters the divergence, they have no Dirichlet
+  // pressure, and project() leaves their velocity as it finds it.
   PressureProjection(const RectilinearGrid& grid, const FaceTopology& faces,
-                     std::unique_ptr<PressureSolver> solver);
+                     std::unique_ptr<PressureSolver> solver,
+                     const std::array<bool, 6>& prescribed_sides = {});
 
   // pressure: cell values (initial guess in, solution out; solid cells 0); with `air` the
   // value in is p^n, which the compressibility term uses. open: the pressure on the open
@@ -99,6 +103,7 @@ class PressureProjection {
     int axis, face, lower_row, upper_row;        // rows -1 outside the domain
     double area, distance;                       // distance between the pressure points
     int lower_diag, upper_diag, off_lu, off_ul;  // positions in valuePtr, -1 unused
+    bool prescribed;                             // a stream face: given flux, no coefficient
   };
   // An open face on an x or y side (where a hydrostatic side may put p_b != 0).
   struct SideEntry {

@@ -41,7 +41,8 @@ Solver::Solver(NsCase ns_case)
       cicsam_(case_.grid, faces_, case_.vof_scheme, case_.vof_time),
       momentum_(case_.grid, faces_, case_.boundaries),
       projection_(case_.grid, faces_,
-                  make_pressure_solver(case_.pressure_solver, case_.pressure_tolerance)) {
+                  make_pressure_solver(case_.pressure_solver, case_.pressure_tolerance),
+                  case_.boundaries.stream) {
   if (!(case_.time_step.courant_limit > 0.0)) {
     throw std::invalid_argument("NS case: the Courant limit must be positive, got " +
                                 std::to_string(case_.time_step.courant_limit));
@@ -50,6 +51,32 @@ Solver::Solver(NsCase ns_case)
     if (case_.boundaries.kind[side] == BoundaryKind::kHydrostatic) {
       throw std::invalid_argument("NS case: a hydrostatic open side must be an x or y side");
     }
+  }
+  for (int side = 0; side < 6; ++side) {
+    if (case_.boundaries.stream[side] &&
+        (side >= 4 || case_.boundaries.kind[side] != BoundaryKind::kHydrostatic)) {
+      throw std::invalid_argument("NS case: a stream side must be a hydrostatic x or y side");
+    }
+  }
+  if (case_.boundaries.has_stream()) {
+    bool fixed = false;  // a side that fixes the pressure (the stream's faces do not)
+    for (int side = 0; side < 6; ++side) {
+      fixed = fixed || (is_open(case_.boundaries.kind[side]) && !case_.boundaries.stream[side]);
+    }
+    if (!fixed) {
+      throw std::invalid_argument(
+          "NS case: a domain with stream sides needs another open side (an atmospheric top or "
+          "a hydrostatic side) to fix its pressure");
+    }
+    if (!(case_.boundaries.stream_ramp >= 0.0)) {
+      throw std::invalid_argument("NS case: the stream's ramp time must be >= 0 s");
+    }
+    for_each_open_face(case_.grid, faces_, [&](const OpenFace& of) {
+      if (of.kind == FaceKind::kOpen &&
+          case_.boundaries.stream[side_index(of.axis, of.lower >= 0)]) {
+        stream_faces_.emplace_back(of.axis, of.face);
+      }
+    });
   }
   for (int side = 2; side < 4; ++side) {
     if (case_.grid.two_dimensional() && is_open(case_.boundaries.kind[side])) {
@@ -207,6 +234,19 @@ OpenBoundaryValues Solver::open_boundary_values() const {
   return OpenBoundaryValues(case_.grid, case_.boundaries, case_.fluids, gravity);
 }
 
+void Solver::set_stream_velocity(const Eigen::Vector3d& velocity) {
+  for (int axis = 0; axis < 3; ++axis) case_.boundaries.stream_velocity[axis] = velocity[axis];
+}
+
+void Solver::impose_stream(std::array<Eigen::VectorXd, 3>& velocity, double t,
+                           double factor) const {
+  if (stream_faces_.empty()) return;
+  const double u = factor * case_.boundaries.stream_factor(t);
+  for (const auto& [axis, face] : stream_faces_) {
+    velocity[axis][face] = u * case_.boundaries.stream_velocity[axis];
+  }
+}
+
 std::optional<Eigen::Vector3d> Solver::level_gravity() const {
   if (case_.face_weight != FaceWeight::kLevel) return std::nullopt;
   // At rest in the frame the surface is normal to the effective gravity g - dU/dt (the
@@ -222,6 +262,7 @@ void Solver::initialise_pressure() {
   for (int axis = 0; axis < 3; ++axis) rest[axis].setZero(case_.grid.face_count(axis));
   momentum_.predict(rest, mixture_, mixture_, frame_motion(time_), case_.frame_origin, 1.0,
                     predicted_);
+  impose_stream(predicted_, time_, 0.0);
   open_values_ = open_boundary_values();
   projection_.project(mixture_, 1.0, predicted_, fields_.pressure, &open_values_);
 }
@@ -271,6 +312,7 @@ void Solver::take_step(double dt) {
   // 4. Momentum predictor with the external acceleration of Eq. (E.4) at t^n.
   momentum_.predict(fields_.velocity, old_mixture_, mixture_, frame_motion(time_),
                     case_.frame_origin, dt, predicted_);
+  impose_stream(predicted_, time_ + dt, 1.0);  // the stream's faces: u^{n+1} given
   // 5. Projection: p^{n+1} and a divergence-free u^{n+1} (with compressible air, the
   // divergence that the air's compression and the vents' outflow give).
   projection_.project(mixture_, dt, predicted_, fields_.pressure, &open_values_, air_terms(),

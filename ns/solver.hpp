@@ -92,8 +92,14 @@ class Solver {
   // The effective gravity g - dU/dt for FaceWeight::kLevel, none otherwise.
   std::optional<Eigen::Vector3d> level_gravity() const;
   FrameMotion frame_motion(double time) const;
+  // The uniform stream through the stream sides (boundary_conditions.hpp), m/s in grid axes,
+  // before its ramp: the coupling sets it from the ship's forward speed.
+  void set_stream_velocity(const Eigen::Vector3d& velocity);
 
  private:
+  // Sets the normal velocity of every stream face to the stream's at time t (factor: 0 for
+  // the accelerations of initialise_pressure(), where the stream is steady).
+  void impose_stream(std::array<Eigen::VectorXd, 3>& velocity, double t, double factor) const;
   // The air terms of the projection at time() (nullptr: incompressible air, no vents).
   const AirTerms* air_terms();
   // Largest step that keeps each vent's outflow within the Courant limit of its cell,
@@ -118,6 +124,7 @@ class Solver {
   std::array<Eigen::VectorXd, 3> passed_water_;
   AirTerms air_terms_;
   std::vector<int> vent_cells_;
+  std::vector<std::pair<int, int>> stream_faces_;  // (axis, face) of the stream sides
   double clipped_water_ = 0.0;
   double time_ = 0.0;
   double last_step_ = 0.0;
