@@ -113,6 +113,20 @@ void CfdFloodwater::make_solver() {
   ns::NsCase c(domain_.grid);
   c.boundaries = domain_.boundaries;
   c.boundaries.inflow = options_.open_inflow;
+  if (options_.speed > 0.0 && domain_.has_sea) {  // (compartments alone meet no stream)
+    for (const ns::Side side : {ns::Side::kXMin, ns::Side::kXMax}) {
+      if (c.boundaries[side] == ns::BoundaryKind::kHydrostatic) {
+        c.boundaries.stream[static_cast<std::size_t>(side)] = true;
+      }
+    }
+    if (!c.boundaries.has_stream()) {
+      throw std::invalid_argument(
+          "cfd floodwater: forward speed needs the sea box to reach the domain's fore and aft "
+          "sides, and it reaches neither");
+    }
+    c.boundaries.stream_velocity = {-options_.speed, 0.0, 0.0};
+    c.boundaries.stream_ramp = options_.wave_ramp_time > 0.0 ? options_.wave_ramp_time : 10.0;
+  }
   if (domain_.has_sea) {
     // The sea's surface above the grid point (x, y): the ship-axes height z where the earth
     // height Z(x, y, z) = Z_O + R_2 . (p - O) equals the wave's elevation there (linear in

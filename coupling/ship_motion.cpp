@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -76,6 +77,75 @@ std::pair<std::size_t, double> bracket(const std::vector<double>& g, double v) {
   std::size_t i = 0;
   while (i + 2 < g.size() && v > g[i + 1]) ++i;
   return {i, (v - g[i]) / (g[i + 1] - g[i])};
+}
+
+// The forward-speed maps of STF 1970 (ship_motion.hpp, "Forward speed"; the ev and ew of
+// apply_forward_speed in strip_theory.cpp): T_v takes pitch to heave and yaw to sway (minus),
+// T_w heave to pitch (minus) and sway to yaw.
+Matrix5d speed_map_v() {
+  Matrix5d t = Matrix5d::Zero();
+  t(Heave, Pitch) = 1.0;
+  t(Sway, Yaw) = -1.0;
+  return t;
+}
+Matrix5d speed_map_w() {
+  Matrix5d t = Matrix5d::Zero();
+  t(Pitch, Heave) = -1.0;
+  t(Yaw, Sway) = 1.0;
+  return t;
+}
+
+// The memory's forward-speed copies (ship_motion.hpp): the realisation (a, b, c) driven by
+// T_v (x - x0) with the output U c + U^2 T_w c a^-1, and driven by x - x0 with the output
+// U T_w c; blocks of a copy with no input or no output are left out. Appends them to ss
+// (zero velocity input) and returns their input from the displacement (states x 5).
+Eigen::MatrixXd add_speed_copies(RadiationStateSpace& ss, double speed) {
+  const Matrix5d tv = speed_map_v(), tw = speed_map_w();
+  const auto n = static_cast<Eigen::Index>(ss.states());
+  const Eigen::MatrixXd input_a = ss.b * tv;
+  Eigen::MatrixXd c_over_a(kDofs, n);  // c a^-1, block by block
+  const auto blocks = radiation_blocks(ss.a);
+  for (const auto& [first, size] : blocks) {
+    c_over_a.middleCols(first, size) = ss.a.block(first, first, size, size)
+                                           .transpose()
+                                           .partialPivLu()
+                                           .solve(ss.c.middleCols(first, size).transpose())
+                                           .transpose();
+  }
+  const Eigen::MatrixXd output_a = speed * ss.c + speed * speed * tw * c_over_a;
+  const Eigen::MatrixXd output_x = speed * tw * ss.c;
+  struct Kept {
+    Eigen::Index first, size;
+    const Eigen::MatrixXd *input, *output;
+  };
+  std::vector<Kept> kept;
+  Eigen::Index added = 0;
+  const Eigen::MatrixXd input_x = ss.b;
+  for (const Eigen::MatrixXd* copy : {&input_a, &input_x}) {
+    const Eigen::MatrixXd& out = copy == &input_a ? output_a : output_x;
+    for (const auto& [first, size] : blocks) {
+      if (copy->middleRows(first, size).isZero(0.0) || out.middleCols(first, size).isZero(0.0))
+        continue;
+      kept.push_back(Kept{first, size, copy, &out});
+      added += size;
+    }
+  }
+  const Eigen::MatrixXd a = ss.a, b = ss.b, c = ss.c;
+  ss.a = Eigen::MatrixXd::Zero(n + added, n + added);
+  ss.b = Eigen::MatrixXd::Zero(n + added, kDofs);
+  ss.c = Eigen::MatrixXd::Zero(kDofs, n + added);
+  ss.a.topLeftCorner(n, n) = a;
+  ss.b.topRows(n) = b;
+  ss.c.leftCols(n) = c;
+  Eigen::MatrixXd input = Eigen::MatrixXd::Zero(n + added, kDofs);
+  Eigen::Index at = n;
+  for (const Kept& k : kept) {
+    ss.a.block(at, at, k.size, k.size) = a.block(k.first, k.first, k.size, k.size);
+    input.middleRows(at, k.size) = k.input->middleRows(k.first, k.size);
+    ss.c.middleCols(at, k.size) = k.output->middleCols(k.first, k.size);
+    at += k.size;
+  }
+  return input;
 }
 
 }  // namespace
@@ -172,10 +242,12 @@ ShipMotion::ShipMotion(const seakeeping::Hull& hull, const seakeeping::HydroData
     for (int k = 0; k < w0.n; ++k) added_mass_inf_ += w0.w[k] * nodes_[w0.node[k]].added_mass_inf;
     mass_ = rigid_mass_ + added_mass_inf_;
   }
+  if (options_.speed != 0.0) set_up_speed();
   const auto& visc = options_.viscous;
   if (visc.kind == ViscousRollDampingOptions::Kind::ikeda) {
-    const auto ik =
-        seakeeping::ikeda_roll_damping(hull, visc.ikeda, visc.omega, visc.amplitude_rad);
+    seakeeping::IkedaInput ikeda = visc.ikeda;
+    ikeda.speed = options_.speed;
+    const auto ik = seakeeping::ikeda_roll_damping(hull, ikeda, visc.omega, visc.amplitude_rad);
     b1_ = ik.b1();
     b2_ = ik.b2();
   } else if (visc.kind == ViscousRollDampingOptions::Kind::given) {
@@ -194,6 +266,25 @@ ShipMotion::ShipMotion(const seakeeping::Hull& hull, const seakeeping::HydroData
           2.0 * options_.station_keeping_damping * std::sqrt(station_c_(j) * mass_(j, j));
     }
   }
+  if (options_.speed != 0.0 && options_.free[Yaw]) {
+    // The Munk moment: at speed the yaw sees a negative stiffness U^2 A22 (speed_stiffness_,
+    // and the memory's part at low frequency, A22(0) - A22(inf)); potential flow has no
+    // directional stability, which a ship gets from its rudder and its hull's lift. Free yaw
+    // needs a yaw spring (station keeping, or course keeping) above it.
+    const double w_low = 0.05;  // rad/s, the low end of the databases' frequencies
+    const double a22_low = ss_.states() > 0 ? ss_.response(w_low)(Sway, Sway).imag() / w_low : 0.0;
+    const double munk = options_.speed * options_.speed * (added_mass_inf_(Sway, Sway) + a22_low);
+    if (!(station_c_(Yaw) > munk)) {
+      std::ostringstream m;
+      m << "ShipMotion: at the forward speed " << options_.speed
+        << " m/s the Munk moment's negative yaw stiffness U^2 A22 = " << munk
+        << " N m/rad exceeds the yaw spring's " << station_c_(Yaw)
+        << " N m/rad: the free yaw is unstable (potential flow has no course stability). Hold "
+           "yaw (leave it out of motion.free) or shorten motion.station_keeping_period_s (the "
+           "spring grows as its inverse square)";
+      throw std::invalid_argument(m.str());
+    }
+  }
   const auto nf = static_cast<Eigen::Index>(free_dofs_.size());
   Eigen::MatrixXd mff(nf, nf);
   for (Eigen::Index i = 0; i < nf; ++i) {
@@ -203,6 +294,45 @@ ShipMotion::ShipMotion(const seakeeping::Hull& hull, const seakeeping::HydroData
 }
 
 ShipMotion::~ShipMotion() = default;
+
+void ShipMotion::set_up_speed() {
+  const double U = options_.speed;
+  if (!(U > 0.0) || !std::isfinite(U)) {
+    throw std::invalid_argument("ShipMotion: the forward speed must be finite and >= 0 m/s");
+  }
+  if (options_.instantaneous_coefficients) {
+    throw std::invalid_argument(
+        "ShipMotion: forward speed is built with held coefficients only (not the database "
+        "approach)");
+  }
+  for (const auto& c : wave_.components) {
+    if (std::abs(std::cos(c.heading)) > 1e-9) {
+      throw std::invalid_argument(
+          "ShipMotion: forward speed is built for beam seas only (heading 90 or 270 deg): "
+          "other headings need the wave at the encounter frequency and a database at speed");
+    }
+  }
+  // Diffraction of pitch and yaw at speed (strip_excitation's w_j, Eq. D.21), from the
+  // zero-speed heave and sway diffraction at the encounter (= wave) frequency.
+  const std::complex<double> i1(0.0, 1.0);
+  for (ConditionNode& node : nodes_) {
+    for (std::size_t k = 0; k < node.diffraction.size(); ++k) {
+      auto& d = node.diffraction[k];
+      const double w = wave_.components[k].omega;
+      const std::complex<double> heave = d(Heave), sway = d(Sway);
+      d(Pitch) += i1 * U / w * heave;
+      d(Yaw) -= i1 * U / w * sway;
+    }
+  }
+  const Matrix5d tv = speed_map_v(), tw = speed_map_w();
+  speed_damping_ = U * (added_mass_inf_ * tv + tw * added_mass_inf_);
+  speed_stiffness_ = U * U * tw * added_mass_inf_ * tv;
+  if (options_.radiation_memory && ss_.states() > 0) {
+    speed_input_ = add_speed_copies(ss_, U);
+    nodes_.front().states = static_cast<Eigen::Index>(ss_.states());
+    nodes_.front().c = ss_.c;
+  }
+}
 
 std::pair<double, double> ShipMotion::condition_of(const Vector5d& x) const {
   // As EquilibriumResult::draft: the baseline's depth at x = 0 below the still water,
@@ -277,6 +407,27 @@ Vector5d ShipMotion::diffraction(double t, double sway, const Weights& wts) cons
   return ramp(t) * sum.real();
 }
 
+Matrix5d ShipMotion::station_stiffness() const {
+  // (accelerations(): the sway spring at G, y_G = y - h phi, its moment -h f on roll)
+  const double h = station_height_;
+  Matrix5d k = Matrix5d::Zero();
+  k(Sway, Sway) = station_c_(Sway);
+  k(Sway, Roll) = k(Roll, Sway) = -h * station_c_(Sway);
+  k(Roll, Roll) = h * h * station_c_(Sway);
+  k(Yaw, Yaw) = station_c_(Yaw);
+  return k;
+}
+
+Matrix5d ShipMotion::station_damping() const {
+  const double h = station_height_;
+  Matrix5d b = Matrix5d::Zero();
+  b(Sway, Sway) = station_b_(Sway);
+  b(Sway, Roll) = b(Roll, Sway) = -h * station_b_(Sway);
+  b(Roll, Roll) = h * h * station_b_(Sway);
+  b(Yaw, Yaw) = station_b_(Yaw);
+  return b;
+}
+
 double ShipMotion::viscous_roll_moment(double roll_rate) const {
   return -b1_ * roll_rate - b2_ * std::abs(roll_rate) * roll_rate;
 }
@@ -305,7 +456,8 @@ void ShipMotion::accelerations(double t, const Vector5d& x, const Vector5d& v,
   Vector5d& radiation = terms.radiation;
   radiation.setZero();
   radiation(Roll) = viscous_roll_moment(v(Roll));
-  radiation -= mu;  // Eq. C.5 by the state-space model
+  radiation -= mu;  // Eq. C.5 by the state-space model (and its forward-speed copies)
+  if (options_.speed != 0.0) radiation -= speed_damping_ * v + speed_stiffness_ * (x - x0_);
   // Sway spring-damper at G (height h above O): y_G = y - h phi, small angles; the yaw one
   // on the yaw angle.
   const double h = station_height_;
@@ -345,7 +497,10 @@ void ShipMotion::rhs(double t, Eigen::Ref<const Eigen::VectorXd> y,
   const auto fo = static_cast<Eigen::Index>(flood_offset_);
   const Vector5d restoring_fk = restoring_and_froude_krylov(t, x);
   const auto xr = y.segment(2 * kDofs, nr);
-  if (nr > 0) ydot.segment(2 * kDofs, nr) = ss_.a * xr + ss_.b * v;
+  if (nr > 0) {
+    ydot.segment(2 * kDofs, nr) = ss_.a * xr + ss_.b * v;
+    if (speed_input_.size() > 0) ydot.segment(2 * kDofs, nr) += speed_input_ * (x - x0_);
+  }
   Terms terms;
   accelerations(t, x, v, restoring_fk, xr, y.segment(fo, nw), ydot.segment(fo, nw), terms);
   const Vector5d& a = terms.a;
@@ -417,6 +572,7 @@ void ShipMotion::jacobian(double t, Eigen::Ref<const Eigen::VectorXd> y,
     // state) does not depend on x_r.
     jac.block(2 * kDofs, 2 * kDofs, nr, nr) = ss_.a;
     jac.block(2 * kDofs, kDofs, nr, kDofs) = ss_.b;
+    if (speed_input_.size() > 0) jac.block(2 * kDofs, 0, nr, kDofs) = speed_input_;
     const bool held = !options_.instantaneous_coefficients;
     Eigen::MatrixXd cw;
     if (held) {

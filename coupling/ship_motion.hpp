@@ -58,8 +58,27 @@ namespace seaflood::coupling {
 // - F_W may carry a mass matrix (the floodwater's inertia moving with the ship), added to
 //   M + A(inf) at every evaluation (a 5x5 solve), and ODE states of its own.
 //
+// Forward speed U0 (ShipMotionOptions::speed; thesis Sec. 6.1: the reference frame moves
+// with the ship at U0, the motions are oscillations about it): the speed terms of STF 1970
+// that apply_forward_speed() adds to A(w) and B(w) (strip_theory.hpp; transom terms left
+// out), carried into the time domain exactly. With T_v (heave <- pitch: +1, sway <- yaw: -1)
+// and T_w (pitch <- heave: -1, yaw <- sway: +1) the frequency-domain force of a motion x is
+//   -U [K(iw) T_v x + A(inf) T_v x'] - U T_w [K(iw) x + A(inf) x']
+//   - U^2 T_w [A(inf) T_v x + K(iw) T_v x / (iw)],
+// K(iw) = B(w) + iw (A(w) - A(inf)) the memory kernel's transform (Eq. C.11). The terms in
+// A(inf) are a damping and a stiffness; the convolutions of K with x and with its integral
+// are the same fitted state-space model driven by the displacement (T_v x, and x) instead of
+// the velocity, and K(s)/s = (c a^-1)(s - a)^-1 b because K(0) = 0 (the fit's P(0) = 0), so
+// the integral needs no states of its own. Displacements are taken from the initial pose.
+// The diffraction of pitch and yaw gains the speed terms of Eq. D.21 (i U / w F_D,heave and
+// -i U / w F_D,sway). Built for beam seas (and calm water), where the encounter frequency is
+// the wave's and the zero-speed database's diffraction holds; other headings are refused
+// (they need the wave field at the encounter frequency and a database at speed). The Ikeda
+// damping takes the speed through IkedaInput::speed (its lift and eddy components).
+//
 // Not done here (documented limits):
-// - Zero forward speed only (the database is for zero speed; no encounter-frequency shift).
+// - Forward speed in beam seas only (above); held coefficients only (not the database
+//   approach).
 // - The diffraction force is that of the ship at its current horizontal position, at zero
 //   heel and angles (linear theory); with sway free it moves with the ship's drift.
 // - Station keeping (optional): a soft spring-damper on sway and yaw, like the soft mooring
@@ -130,6 +149,9 @@ struct ShipMotionOptions {
   // CVODE's difference quotients of the whole right-hand side; false only for checks. The
   // model and the solution are the same (to the solver's tolerance), only cheaper.
   bool analytic_jacobian = true;
+  // Forward speed U0 (m/s, >= 0; the header's "Forward speed"): beam seas or calm water,
+  // held coefficients.
+  double speed = 0.0;
 };
 
 struct ShipMotionInitial {
@@ -231,6 +253,11 @@ class ShipMotion {
   // floodwater mass is included. Valid once run() has sized the state (public for checks).
   void jacobian(double t, Eigen::Ref<const Eigen::VectorXd> y, Eigen::Ref<const Eigen::VectorXd> fy,
                 Eigen::Ref<const Eigen::VectorXd> increment, Eigen::Ref<Eigen::MatrixXd> jac);
+  // The station keeping as a linear spring and damper (force -K (x - x0) - B x', 5 x 5: sway
+  // at the height of G, so with roll terms; yaw), for a frequency-domain twin
+  // (seakeeping::RaoOptions::mooring_stiffness).
+  Matrix5d station_stiffness() const;
+  Matrix5d station_damping() const;
   double roll_b1() const { return b1_; }
   double roll_b2() const { return b2_; }
 
@@ -251,6 +278,8 @@ class ShipMotion {
     std::array<double, 4> w{};
     int n = 0;
   };
+  // The forward-speed terms (header, "Forward speed"), once the zero-speed model is built.
+  void set_up_speed();
   Weights weights_for(double draft, double heel) const;
   Weights weights_at(const Vector5d& x) const;
   Vector5d diffraction(double t, double sway, const Weights& wts) const;
@@ -283,6 +312,11 @@ class ShipMotion {
   seakeeping::WaveLoads wave_loads_;
   Matrix5d mass_ = Matrix5d::Zero();
   RadiationStateSpace ss_;
+  // Forward speed: the input of the radiation states from the displacement x - x0 (states x
+  // 5; empty at zero speed), and the speed terms in A(inf): force -speed_damping_ x' -
+  // speed_stiffness_ (x - x0).
+  Eigen::MatrixXd speed_input_;
+  Matrix5d speed_damping_ = Matrix5d::Zero(), speed_stiffness_ = Matrix5d::Zero();
   std::vector<DiffractionComponent> diffraction_;
   std::vector<ConditionNode> nodes_;  // held: one; instantaneous: every database condition
   std::vector<double> node_drafts_, node_heels_;  // the instantaneous grid (m, rad)

@@ -414,6 +414,7 @@ std::unique_ptr<FloodwaterModel> make_cfd_floodwater(const ShipSetup& setup,
   }
   c.wave = wave;
   c.wave_ramp_time = sc.waves.ramp;
+  c.speed = sc.speed;
   c.coupling_step = sc.coupling_step;
   c.design_draft = setup.hull.draft;
   c.gravity = setup.hull.gravity;
@@ -482,6 +483,7 @@ ShipSimulation::ShipSimulation(const ShipSetup& setup, const seakeeping::Inciden
   o.wave_ramp_time = sc.waves.ramp;
   o.station_keeping_period = sc.station_keeping_period;
   o.station_keeping_damping = sc.station_keeping_damping;
+  o.speed = sc.speed;
   o.ode.rel_tol = sc.rel_tol;
   o.ode.abs_tol = sc.abs_tol;
   if (sc.viscous_roll == "ikeda") {

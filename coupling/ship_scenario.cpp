@@ -201,6 +201,19 @@ ShipScenario read_ship_scenario(const std::filesystem::path& file,
     if (!(s.station_keeping_damping >= 0.0 && s.station_keeping_damping <= 2.0)) {
       m->fail("station_keeping_damping", "a damping ratio in [0, 2]");
     }
+    // Forward speed U0 (thesis Sec. 6.1; coupling/ship_motion.hpp "Forward speed").
+    s.speed = m->number_or("speed_m_s", 0.0);
+    if (!(s.speed >= 0.0) || !std::isfinite(s.speed)) m->fail("speed_m_s", "a speed >= 0 m/s");
+    if (s.speed > 0.0) {
+      if (s.waves.type != "none" && std::abs(std::cos(s.waves.heading_deg * kDeg)) > 1e-9) {
+        m->fail("speed_m_s",
+                "forward speed is built for beam seas only (waves.heading_deg 90 or 270); "
+                "other headings need the wave at the encounter frequency and a database at speed");
+      }
+      if (s.coefficients != "equilibrium") {
+        m->fail("speed_m_s", "forward speed needs database.coefficients = \"equilibrium\"");
+      }
+    }
     m->reject_unknown_keys();
   }
 
@@ -362,7 +375,8 @@ std::string resolved_toml(const ShipScenario& s) {
     o << (first ? "" : ", ") << "\"" << kDofNames[static_cast<std::size_t>(j)] << "\"";
     first = false;
   }
-  o << "]\nstation_keeping_period_s = " << s.station_keeping_period
+  o << "]\nspeed_m_s = " << s.speed
+    << "   # forward speed U0\nstation_keeping_period_s = " << s.station_keeping_period
     << "   # soft sway/yaw spring, 0 = off\nstation_keeping_damping = " << s.station_keeping_damping
     << "\n\n[initial]   # absent entries: the equilibrium's\n";
   const char* keys[] = {"sway_m", "heave_m", "roll_deg", "pitch_deg", "yaw_deg"};

@@ -95,6 +95,8 @@ struct ShipScenario {
   std::array<bool, seakeeping::kDofs> free = {true, true, true, true, true};
   double station_keeping_period = 0.0;  // s, soft sway/yaw spring (0: off; ship_motion.hpp)
   double station_keeping_damping = 0.2;
+  // m/s, forward speed U0 along the ship's x (bow): beam seas or calm water (ship_motion.hpp)
+  double speed = 0.0;
   seakeeping::Vector5d initial_x;  // sway m, heave m, roll/pitch/yaw rad; NaN = equilibrium
   // Damping.
   std::string viscous_roll = "ikeda";   // ikeda | none | given

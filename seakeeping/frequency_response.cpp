@@ -97,8 +97,9 @@ std::vector<RaoPoint> compute_raos(const Hull& hull, const std::vector<double>& 
     p.excitation = fk + diff;
 
     const std::complex<double> iw(0.0, we);
-    Matrix5cd base = (-we * we * (M + p.added_mass) + C).cast<std::complex<double>>() +
-                     iw * p.damping.cast<std::complex<double>>();
+    Matrix5cd base = (-we * we * (M + p.added_mass) + C + options.mooring_stiffness)
+                         .cast<std::complex<double>>() +
+                     iw * (p.damping + options.mooring_damping).cast<std::complex<double>>();
     auto solve = [&](double b_visc) {
       Matrix5cd lhs = base;
       lhs(Roll, Roll) += iw * b_visc;

@@ -35,6 +35,10 @@ struct RaoOptions {
   IkedaInput ikeda;
   int max_iterations = 100;
   double tolerance = 1e-6;  // relative change of the roll amplitude that ends the iteration
+  // An external linear spring and damper on the ship (a model basin's soft mooring, a
+  // course-keeping autopilot's yaw spring): force -mooring_stiffness x - mooring_damping x'.
+  Matrix5d mooring_stiffness = Matrix5d::Zero();  // N/m, N m/rad
+  Matrix5d mooring_damping = Matrix5d::Zero();    // N s/m, N m s/rad
 };
 
 struct RaoPoint {

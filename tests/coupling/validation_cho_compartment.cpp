@@ -46,14 +46,14 @@ double quasi_static_volume(double t_end) {
   return v;
 }
 
-TEST(ChoCompartment, SimplifiedModelFillsInAboutFourSecondsAsTheQuasiStaticModel) {
-  const auto out = seaflood::test::scratch_dir();
+// Runs scenarios/<scenario> on the coarse grid for 6 s into `out`: the damage x 0.19-0.36 m
+// and the compartment's walls stay on nodes; monitors every 5 ms (steps of 2-5 ms) for the
+// flow integral.
+void run_coarse(const std::string& scenario, const std::filesystem::path& out) {
   std::filesystem::remove_all(out);
-  // The damage x 0.19-0.36 m and the compartment's walls stay on nodes; monitors every 5 ms
-  // (steps of 2-5 ms) for the flow integral.
   const std::string command =
-      std::string(SEAFLOOD_CLI) + " run " + SEAFLOOD_SOURCE_DIR +
-      "/scenarios/flooding-cho-compartment.toml --out " + out.string() +
+      std::string(SEAFLOOD_CLI) + " run " + SEAFLOOD_SOURCE_DIR + "/scenarios/" + scenario +
+      " --out " + out.string() +
       " --set 'domain.x_nodes=\"-0.3,-0.2,-0.1,-0.04,0:0.19:0.0475,0.2325,0.275,0.3175,"
       "0.36:0.55:0.0475,0.59,0.65,0.75,0.85\"'"
       " --set 'domain.y_nodes=\"-0.35,-0.25,-0.15,-0.08,-0.03,0,0.03,0.08,0.14,0.2,0.27,0.34,"
@@ -63,6 +63,30 @@ TEST(ChoCompartment, SimplifiedModelFillsInAboutFourSecondsAsTheQuasiStaticModel
       " --set output.vtk_every=0 --set output.checkpoint_every=0 > " +
       (out.string() + ".log") + " 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
+}
+
+// The floodwater's volume against the trapezoidal integral of the damage's water flow.
+double flow_integral(const seaflood::test::CsvTable& m) {
+  double entered = 0.0;
+  for (std::size_t r = 1; r < m.rows.size(); ++r) {
+    entered +=
+        0.5 * (m.at(r, "damage.qw") + m.at(r - 1, "damage.qw")) * (m.at(r, "t") - m.at(r - 1, "t"));
+  }
+  return entered;
+}
+
+// The floodwater's volume at the first row at or after t.
+double volume_at(const seaflood::test::CsvTable& m, double t) {
+  std::size_t r = 0;
+  while (r + 1 < m.rows.size() && m.at(r, "t") < t - 1e-9) ++r;
+  return m.at(r, "flood.volume");
+}
+
+}  // namespace
+
+TEST(ChoCompartment, SimplifiedModelFillsInAboutFourSecondsAsTheQuasiStaticModel) {
+  const auto out = seaflood::test::scratch_dir();
+  ASSERT_NO_FATAL_FAILURE(run_coarse("flooding-cho-compartment.toml", out));
   const auto m = seaflood::test::read_csv_table(out / "monitors.csv");
   ASSERT_GT(m.rows.size(), 1000u);
   const std::size_t last = m.rows.size() - 1;
@@ -75,22 +99,13 @@ TEST(ChoCompartment, SimplifiedModelFillsInAboutFourSecondsAsTheQuasiStaticModel
   // and with 6 rows of cells over its height the interface row's share is large: measured
   // +2.3% on this grid, +0.47% on the case's grid (17 cells across the damage, 10 up: the
   // issue's 0.5%). 3% here: a flux or a volume off by a fraction of a cell row fails it.
-  double entered = 0.0;
-  for (std::size_t r = 1; r <= last; ++r) {
-    entered +=
-        0.5 * (m.at(r, "damage.qw") + m.at(r - 1, "damage.qw")) * (m.at(r, "t") - m.at(r - 1, "t"));
-  }
+  const double entered = flow_integral(m);
   const double gained = m.at(last, "flood.volume");
   EXPECT_NEAR(entered, gained, 0.03 * gained);
 
   // (b) The thesis: almost full after 4 s (95% here; measured 97.3%), and at the end the
   // inside level is the outside one within a cell.
-  auto volume_at = [&](double t) {
-    std::size_t r = 0;
-    while (r < last && m.at(r, "t") < t - 1e-9) ++r;
-    return m.at(r, "flood.volume");
-  };
-  EXPECT_GT(volume_at(4.0), 0.95 * full);
+  EXPECT_GT(volume_at(m, 4.0), 0.95 * full);
   EXPECT_NEAR(gained / kArea, kDraft, cell);
 
   // (c) The fill curve against the quasi-static one, every 0.5 s: within 10% of the full
@@ -100,7 +115,7 @@ TEST(ChoCompartment, SimplifiedModelFillsInAboutFourSecondsAsTheQuasiStaticModel
   // flooding-vof.md) would stand 19% above at 1 s.
   double largest = 0.0;
   for (double t = 0.5; t <= 6.0 + 1e-9; t += 0.5) {
-    const double qs = quasi_static_volume(t), vof = volume_at(t);
+    const double qs = quasi_static_volume(t), vof = volume_at(m, t);
     std::printf("t %.1f s: VOF %.5f m^3 (%.1f%%), quasi-static %.5f m^3 (%.1f%%)\n", t, vof,
                 100.0 * vof / full, qs, 100.0 * qs / full);
     largest = std::max(largest, std::abs(vof - qs) / full);
@@ -113,4 +128,31 @@ TEST(ChoCompartment, SimplifiedModelFillsInAboutFourSecondsAsTheQuasiStaticModel
       100.0 * largest);
 }
 
-}  // namespace
+// scenarios/flooding-cho-compartment-stream.toml on the same coarse grid: the compartment in
+// a hull advancing at 0.5 m/s, the stream along its damaged side (stream sides fore and aft).
+// A uniform stream's static pressure is the hydrostatic one, so the compartment still fills
+// to the outside level, within a cell as at zero speed; the water balance holds as there
+// (3%, the monitor's donor-alpha estimate). How fast it fills is a result (printed against
+// the zero-speed fill): the shear layer over the damage and the stream's momentum change it,
+// and no measurement of this case exists; the bound is only that it is still filling
+// (above half full at 4 s) and has not stalled.
+TEST(ChoCompartment, SimplifiedModelInAStreamStillFillsToTheOutsideLevel) {
+  const auto out = seaflood::test::scratch_dir();
+  ASSERT_NO_FATAL_FAILURE(run_coarse("flooding-cho-compartment-stream.toml", out));
+  const auto m = seaflood::test::read_csv_table(out / "monitors.csv");
+  ASSERT_GT(m.rows.size(), 1000u);
+  const double full = kArea * kDraft;
+  const double cell = 0.031;
+  const double gained = m.at(m.rows.size() - 1, "flood.volume");
+  const double entered = flow_integral(m);
+  for (double t = 1.0; t <= 6.0 + 1e-9; t += 1.0) {
+    std::printf(
+        "stream 0.5 m/s, t %.1f s: VOF %.5f m^3 (%.1f%%), quasi-static (no stream) %.1f%%\n", t,
+        volume_at(m, t), 100.0 * volume_at(m, t) / full, 100.0 * quasi_static_volume(t) / full);
+  }
+  std::printf("stream: gained %.5f m^3, flow integral %.5f (%.3f%%), final level %.4f m\n", gained,
+              entered, 100.0 * (entered - gained) / gained, gained / kArea);
+  EXPECT_NEAR(entered, gained, 0.03 * gained);
+  EXPECT_GT(volume_at(m, 4.0), 0.5 * full);
+  EXPECT_NEAR(gained / kArea, kDraft, cell);
+}

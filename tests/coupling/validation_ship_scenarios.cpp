@@ -8,7 +8,9 @@
 #include <filesystem>
 #include <mutex>
 #include <numbers>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "coupling/motion_analysis.hpp"
 #include "coupling/ship_run.hpp"
@@ -65,40 +67,58 @@ TEST(ShipScenarios, IntactRollDecayAtTheNaturalFrequency) {
 // exact-surface and the linear restoring is worth a few degrees. A wrong sign
 // of a coupling, of the diffraction phase or a memory missing the sway-roll terms gives
 // 10-100%.
-TEST(ShipScenarios, IntactRaoEqualsTheFrequencyDomainAtSmallAmplitude) {
-  const std::vector<double> omegas = {0.3, 0.4, 0.483, 0.55, 0.7, 1.0};
-  const auto base =
-      read_ship_scenario(kScenarios / "prr1-like-intact-rao.toml",
-                         {"waves.height_m=0.02", "time.end=1800", "time.output_every=0.2"});
+namespace {
+// The time-domain and frequency-domain RAOs of scenarios/prr1-like-intact-rao.toml at
+// H = 0.02 m and forward speed `speed` (m/s), frequency by frequency, two at a time: the
+// checks of the two tests below (their comments give the tolerances). With check_yaw the
+// yaw RAO is compared too (within 3%; at speed it carries the speed terms' coupling).
+void expect_raos_equal(const std::vector<double>& omegas, double speed, bool check_yaw,
+                       const std::vector<std::string>& more_sets = {}) {
+  std::vector<std::string> sets = {"waves.height_m=0.02", "time.end=1800", "time.output_every=0.2"};
+  if (speed > 0.0) sets.push_back("motion.speed_m_s=" + std::to_string(speed));
+  sets.insert(sets.end(), more_sets.begin(), more_sets.end());
+  const auto base = read_ship_scenario(kScenarios / "prr1-like-intact-rao.toml", sets);
   const double zeta = 0.5 * base.waves.height;
   RaoOptions ro;
   ro.wave_amplitude = zeta;
   ro.heading_rad = base.waves.heading_deg * kDeg;
+  ro.speed = speed;
   ro.bem.body_panels = base.panels;
   ro.bem.rho = 1025.0;
   const auto setup0 = prepare_ship(base);
   ro.bem.rho = setup0.hull.water_density;
+  if (check_yaw) {
+    // The frequency domain with the time domain's station keeping (at zero speed it moves
+    // sway by about 1% and is left out, as before).
+    const ShipSimulation probe(setup0, case_wave(setup0.scenario, setup0.hull.gravity, omegas[0]));
+    ro.mooring_stiffness = probe.motion().station_stiffness();
+    ro.mooring_damping = probe.motion().station_damping();
+  }
   const auto fd = compute_raos(setup0.hull, omegas, ro);
-  std::vector<HarmonicFit> roll(omegas.size()), heave(omegas.size()), eta(omegas.size());
+  std::vector<HarmonicFit> roll(omegas.size()), heave(omegas.size()), yaw(omegas.size()),
+      eta(omegas.size());
   std::mutex lock;
   auto run_one = [&](std::size_t i) {
     ShipSetup setup = setup0;  // own copy: the Ikeda amplitude is per frequency
     setup.scenario.ikeda_amplitude_deg = std::abs(fd[i].response(Roll)) * zeta / kDeg;
     const auto wave = case_wave(setup.scenario, setup.hull.gravity, omegas[i]);
     ShipSimulation sim(setup, wave);
-    std::vector<double> t, x4, x2, e;
+    std::vector<double> t, x4, x2, x6, e;
     sim.run([&](const ShipMotionSample& s) {
       t.push_back(s.t);
       x4.push_back(s.x(Roll));
       x2.push_back(s.x(Heave));
+      x6.push_back(s.x(Yaw));
       e.push_back(wave.elevation(0.0, 0.0, s.t));
     });
     const auto r = fit_harmonic(t, x4, omegas[i]);
     const auto h = fit_harmonic_window(t, x2, omegas[i], r.t_start, r.t_end);
+    const auto y = fit_harmonic_window(t, x6, omegas[i], r.t_start, r.t_end);
     const auto w = fit_harmonic_window(t, e, omegas[i], r.t_start, r.t_end);
     std::lock_guard<std::mutex> g(lock);
     roll[i] = r;
     heave[i] = h;
+    yaw[i] = y;
     eta[i] = w;
   };
   std::vector<std::thread> pool;
@@ -123,22 +143,46 @@ TEST(ShipScenarios, IntactRaoEqualsTheFrequencyDomainAtSmallAmplitude) {
   for (std::size_t i = 0; i < omegas.size(); ++i) {
     const double r_td = roll[i].amplitude / zeta, r_fd = std::abs(fd[i].response(Roll));
     const double h_td = heave[i].amplitude / zeta, h_fd = std::abs(fd[i].response(Heave));
+    const double y_td = yaw[i].amplitude / zeta, y_fd = std::abs(fd[i].response(Yaw));
     const double dphase =
         std::remainder(relative_phase(roll[i], eta[i]) - std::arg(fd[i].response(Roll)),
                        2.0 * std::numbers::pi) /
         kDeg;
     std::printf(
-        "w %.3f: roll %.4f against %.4f deg/m (%+.2f%%, phase %+.2f deg, steady %d, "
-        "%d periods); heave %.4f against %.4f m/m (%+.2f%%)\n",
-        omegas[i], r_td / kDeg, r_fd / kDeg, 100.0 * (r_td / r_fd - 1.0), dphase,
-        roll[i].steady ? 1 : 0, roll[i].periods_used, h_td, h_fd, 100.0 * (h_td / h_fd - 1.0));
+        "U %.1f m/s, w %.3f: roll %.4f against %.4f deg/m (%+.2f%%, phase %+.2f deg, steady "
+        "%d, %d periods); heave %.4f against %.4f m/m (%+.2f%%); yaw %.5f against %.5f deg/m "
+        "(%+.2f%%)\n",
+        speed, omegas[i], r_td / kDeg, r_fd / kDeg, 100.0 * (r_td / r_fd - 1.0), dphase,
+        roll[i].steady ? 1 : 0, roll[i].periods_used, h_td, h_fd, 100.0 * (h_td / h_fd - 1.0),
+        y_td / kDeg, y_fd / kDeg, 100.0 * (y_td / y_fd - 1.0));
     EXPECT_TRUE(roll[i].steady) << omegas[i];
     EXPECT_LT(std::abs(r_td - r_fd), std::max(0.02 * r_fd, 0.002 * peak)) << omegas[i];
     EXPECT_NEAR(h_td / h_fd, 1.0, 0.02) << omegas[i];
+    if (check_yaw) {
+      EXPECT_NEAR(y_td / y_fd, 1.0, 0.03) << omegas[i];
+    }
     if (r_fd > 0.05 * peak) {
       EXPECT_LT(std::abs(dphase), r_fd > 0.5 * peak ? 6.0 : 3.0) << omegas[i];
     }
   }
+}
+}  // namespace
+
+TEST(ShipScenarios, IntactRaoEqualsTheFrequencyDomainAtSmallAmplitude) {
+  expect_raos_equal({0.3, 0.4, 0.483, 0.55, 0.7, 1.0}, 0.0, false);
+}
+
+// The same at forward speed U0 = 5 m/s (Fn 0.13 on the prr1-like's 158 m; ship_motion.hpp,
+// "Forward speed"): the time domain carries STF's speed terms through A(inf) and the
+// memory driven by the displacement, the frequency domain through apply_forward_speed; both
+// take the Ikeda damping at speed (its lift part) and the same station keeping, here at a
+// 30 s period: at speed the Munk moment makes the free yaw unstable under the 200 s spring
+// (ShipMotion refuses that case). The tolerances are those at zero speed, and 3% for yaw.
+// The speed moves the yaw RAO to 5.0, 0.43 and 1.5 times its zero-speed value at 0.4, 0.483
+// and 0.7 rad/s; a time domain without the memory's speed copies is off in yaw by 15-56%,
+// one without the A(inf) terms by 10-52% (both checked).
+TEST(ShipScenarios, IntactRaoAtForwardSpeedEqualsTheFrequencyDomain) {
+  expect_raos_equal({0.4, 0.483, 0.7}, 5.0, true, {"motion.station_keeping_period_s=30"});
 }
 
 // scenarios/prr1-like-damaged-decay-quasistatic.toml as it stands (thesis Sec. 9.2.2): the
