@@ -196,8 +196,14 @@ namespace {
 // A side tank of the box barge (x -0.5..0.5 m, y -0.3 m to the port shell at 0.4 m, keel to
 // 0.7 m), empty, with a side damage 0.4 m long and 0.1 m high (one cell row, so that the
 // air cannot bubble out through its upper part) at its bottom into a box of sea; the barge
-// held at its design draft (0.5 m) for `duration` s. Returns the tank's water (m^3).
-double held_side_tank_fill(bool vented, double duration) {
+// held at its design draft (0.5 m) for `duration` s, advancing at `speed` (m/s). Returns the
+// tank's water (m^3) and the mean x velocity of the water on the sea box's faces 0.1 m or
+// more off the shell (m/s).
+struct SideTankFill {
+  double volume = 0.0;
+  double sea_u = 0.0;
+};
+SideTankFill held_side_tank_fill(bool vented, double duration, double speed = 0.0) {
   const Hull hull = read_hull(fs::path(SEAFLOOD_SOURCE_DIR) / "hulls/box-barge/hull.toml");
   Compartments cs;
   cs.file = "side-tank (test)";
@@ -239,6 +245,7 @@ double held_side_tank_fill(bool vented, double duration) {
   o.fluids.water_density = hull.water_density;
   o.time_step.courant_limit = 0.5;
   o.time_step.max_step = 0.01;
+  o.speed = speed;
   CfdFloodwater cfd(cs, {0.0}, o);
   const ShipKinematics held;  // at the design draft, upright, at rest
   cfd.start(0.0, held);
@@ -246,7 +253,24 @@ double held_side_tank_fill(bool vented, double duration) {
     cfd.advance(n * o.coupling_step, held, (n + 1) * o.coupling_step, held);
   }
   Eigen::VectorXd none;
-  return cfd.outputs(duration, held.x, none).at(0);  // T.volume_m3
+  SideTankFill out;
+  out.volume = cfd.outputs(duration, held.x, none).at(0);  // T.volume_m3
+  // (the grid's frame is the ship's, its y from the centreline: the shell at y = 0.4 m)
+  const auto& g = cfd.solver().grid();
+  const auto& f = cfd.solver().fields();
+  double sum = 0.0, weight = 0.0;
+  const auto dims = g.face_dims(0);
+  for (int k = 0; k < dims[2]; ++k)
+    for (int j = 0; j < dims[1]; ++j)
+      for (int i = 1; i + 1 < dims[0]; ++i) {
+        const int lower = g.cell_index(i - 1, j, k), upper = g.cell_index(i, j, k);
+        if (g.is_solid(lower) || g.is_solid(upper) || g.cell_centre(lower).y() < 0.5) continue;
+        const double a = 0.5 * (f.alpha[lower] + f.alpha[upper]);
+        sum += a * f.velocity[0][g.face_index(0, i, j, k)];
+        weight += a;
+      }
+  out.sea_u = weight > 0.0 ? sum / weight : 0.0;
+  return out;
 }
 
 }  // namespace
@@ -260,13 +284,28 @@ double held_side_tank_fill(bool vented, double duration) {
 // 0.49 m^3), so some 0.02-0.03 m^3 enters.
 TEST(CfdFloodwater, AVentedSideTankFillsToTheSeaLevelAnUnventedOneHardly) {
   const double full_to_draft = 1.0 * 0.7 * 0.5;
-  const double vented = held_side_tank_fill(true, 12.0);
-  const double sealed = held_side_tank_fill(false, 12.0);
+  const double vented = held_side_tank_fill(true, 12.0).volume;
+  const double sealed = held_side_tank_fill(false, 12.0).volume;
   std::printf("side tank after 12 s: vented %.4f m^3, sealed %.4f m^3 (to the draft %.4f m^3)\n",
               vented, sealed, full_to_draft);
   EXPECT_NEAR(vented, full_to_draft, 0.035);
   EXPECT_GT(sealed, 0.01);  // the air does compress
   EXPECT_LT(sealed, 0.04);
+}
+
+// The same vented tank on a barge advancing at 1 m/s (CfdFloodwaterOptions::speed): the sea
+// box's fore and aft sides carry the stream (-1, 0, 0) m/s, ramped over 10 s, so the sea
+// beside the tank must stream aft at 1 m/s: its water's mean x velocity within 1% (measured
+// 0.01%; the shell's no-slip faces and the opening's draw are what could slow it). A
+// uniform stream's static pressure is the hydrostatic one, so the tank must still fill to
+// the sea's level, within the same half cell row (measured 0.3505 against 0.3500 m^3).
+TEST(CfdFloodwater, AtForwardSpeedTheSeaBoxStreamsAndTheTankStillFills) {
+  const double full_to_draft = 1.0 * 0.7 * 0.5;
+  const auto r = held_side_tank_fill(true, 16.0, 1.0);
+  std::printf("side tank at 1 m/s after 16 s: %.4f m^3 (to the draft %.4f), sea's u %.4f m/s\n",
+              r.volume, full_to_draft, r.sea_u);
+  EXPECT_NEAR(r.sea_u, -1.0, 0.01);
+  EXPECT_NEAR(r.volume, full_to_draft, 0.035);
 }
 
 // A vent whose inner end lies inside its compartment but in a cell that the grid's
