@@ -126,7 +126,9 @@ int run_tank(const fs::path& case_file, const fs::path& out, const std::vector<s
   try {
     while (solver.time() < scenario.end_time - 1e-12) {
       const double target = std::min({t_monitor, t_vtk, t_checkpoint, scenario.end_time});
-      while (solver.time() < target - 1e-12) solver.step(target - solver.time());
+      // (advance_to: the last two steps to a boundary are equal when under two Courant
+      // steps, so no sliver step stalls the pressure solver; ns/solver.hpp)
+      solver.advance_to(target);
       const double t = solver.time();
       if (t >= t_monitor - 1e-12) {
         monitors << csv_row(t, coupling::evaluate_monitors(scenario, solver)) << std::flush;
