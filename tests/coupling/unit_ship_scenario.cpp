@@ -70,6 +70,15 @@ TEST(ShipScenario, BadEntriesNameTheKey) {
     const auto e = error_of({set});
     EXPECT_NE(e.find(key), std::string::npos) << set << ": " << e;
   }
+  // Forward speed: >= 0, and built for beam seas with held coefficients only.
+  for (const std::vector<std::string>& sets :
+       {std::vector<std::string>{"motion.speed_m_s=-1"},
+        std::vector<std::string>{"motion.speed_m_s=5", "waves.heading_deg=0"},
+        std::vector<std::string>{"motion.speed_m_s=5",
+                                 "database.coefficients=\"instantaneous\""}}) {
+    const auto e = error_of(sets);
+    EXPECT_NE(e.find("motion.speed_m_s"), std::string::npos) << sets.back() << ": " << e;
+  }
 }
 
 // Every ship case of scenarios/ reads; each CFD case is its quasi-static twin but for the

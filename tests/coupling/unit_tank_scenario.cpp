@@ -84,6 +84,24 @@ TEST(TankScenario, ResolvedTomlReadsBackTheSame) {
   EXPECT_EQ(body(resolved_toml(r)), body(resolved_toml(s)));
 }
 
+// A case with stream sides (scenarios/flooding-cho-compartment-stream.toml) writes its
+// stream back, and the written document reads back to itself.
+TEST(TankScenario, StreamSidesReadBackTheSame) {
+  const auto s = read_tank_scenario(fs::path(SEAFLOOD_SOURCE_DIR) /
+                                    "scenarios/flooding-cho-compartment-stream.toml");
+  EXPECT_TRUE(s.boundaries.stream[0]);
+  EXPECT_TRUE(s.boundaries.stream[1]);
+  EXPECT_FALSE(s.boundaries.stream[2]);
+  EXPECT_EQ(s.boundaries.kind[0], seaflood::ns::BoundaryKind::kHydrostatic);
+  EXPECT_DOUBLE_EQ(s.boundaries.stream_velocity[0], -0.5);
+  EXPECT_DOUBLE_EQ(s.boundaries.stream_ramp, 0.5);
+  const auto r = read_tank_scenario(write_case("stream.toml", resolved_toml(s)));
+  EXPECT_EQ(r.boundaries.stream, s.boundaries.stream);
+  EXPECT_EQ(r.boundaries.stream_velocity, s.boundaries.stream_velocity);
+  auto body = [](const std::string& text) { return text.substr(text.find("kind = ")); };
+  EXPECT_EQ(body(resolved_toml(r)), body(resolved_toml(s)));
+}
+
 TEST(TankScenario, OverridesApply) {
   const auto path = write_case("ok.toml", kMinimal);
   const auto s = read_tank_scenario(path, {"time.end=0.5", "numerics.courant=0.1"});
@@ -215,6 +233,19 @@ TEST(TankScenario, OpenSideBadInputNamesFileLineKey) {
   expect_error(with("side = \"x_max\"", "side = \"z_min\""), 31, "monitor.side");
   expect_error(with("about = [0.0, 0.0]", "about = [0.0, 0.0, 0.0]"), 24, "monitor.about");
   expect_error(with("kind = \"water\"", "kind = \"waters\""), 27, "monitor.kind");
+  // Stream sides (the uniform stream of a ship at speed): the stream's velocity is required
+  // with one, refused without one, and is [u, v].
+  const std::string stream = with("x_max = \"hydrostatic\"", "x_max = \"stream\"");
+  expect_error(stream, 6, "boundaries.stream_velocity_m_s");
+  expect_error(with("x_max_level = 0.5", "x_max_level = 0.5\nstream_velocity_m_s = [-1.0, 0.0]"), 9,
+               "boundaries.stream_velocity_m_s");
+  const std::string one = "x_max_level = 0.5\nstream_velocity_m_s = [-1.0]";
+  expect_error(std::string(stream).replace(stream.find("x_max_level = 0.5"), 17, one), 9,
+               "boundaries.stream_velocity_m_s");
+  const std::string ramp =
+      "x_max_level = 0.5\nstream_velocity_m_s = [-1.0, 0.0]\nstream_ramp_s = -1";
+  expect_error(std::string(stream).replace(stream.find("x_max_level = 0.5"), 17, ramp), 10,
+               "boundaries.stream_ramp_s");
 }
 
 // The compartment monitors of issue 5: water in a box and the flow through an opening in a

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <mutex>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -183,6 +184,24 @@ TEST(ShipScenarios, IntactRaoEqualsTheFrequencyDomainAtSmallAmplitude) {
 // one without the A(inf) terms by 10-52% (both checked).
 TEST(ShipScenarios, IntactRaoAtForwardSpeedEqualsTheFrequencyDomain) {
   expect_raos_equal({0.4, 0.483, 0.7}, 5.0, true, {"motion.station_keeping_period_s=30"});
+}
+
+// At 5 m/s the Munk moment's negative yaw stiffness U0^2 A22 (about 2.5e8 N m/rad here) is
+// far above the scenario's 200 s yaw spring (about 1.6e7): a free yaw would diverge (it
+// did: roll 21 deg at 261 s), so the run is refused before it starts, with the remedy.
+TEST(ShipScenarios, FreeYawAtSpeedUnderASoftSpringIsRefused) {
+  const auto sc = read_ship_scenario(kScenarios / "prr1-like-intact-rao.toml",
+                                     {"motion.speed_m_s=5", "waves.height_m=0.02"});
+  const auto setup = prepare_ship(sc);
+  const auto wave = case_wave(setup.scenario, setup.hull.gravity, 0.5);
+  try {
+    ShipSimulation sim(setup, wave);
+    ADD_FAILURE() << "a free yaw at 5 m/s under the 200 s spring was accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("Munk"), std::string::npos) << what;
+    EXPECT_NE(what.find("station_keeping_period_s"), std::string::npos) << what;
+  }
 }
 
 // scenarios/prr1-like-damaged-decay-quasistatic.toml as it stands (thesis Sec. 9.2.2): the
