@@ -407,25 +407,16 @@ Vector5d ShipMotion::diffraction(double t, double sway, const Weights& wts) cons
   return ramp(t) * sum.real();
 }
 
-Matrix5d ShipMotion::station_stiffness() const {
-  // (accelerations(): the sway spring at G, y_G = y - h phi, its moment -h f on roll)
+// The station keeping's spring (or damper) as a 5 x 5 matrix from its per-DOF coefficients
+// (accelerations(): the sway one at G, y_G = y - h phi, its moment -h f on roll; yaw's).
+Matrix5d ShipMotion::station_matrix(const Vector5d& coefficient) const {
   const double h = station_height_;
-  Matrix5d k = Matrix5d::Zero();
-  k(Sway, Sway) = station_c_(Sway);
-  k(Sway, Roll) = k(Roll, Sway) = -h * station_c_(Sway);
-  k(Roll, Roll) = h * h * station_c_(Sway);
-  k(Yaw, Yaw) = station_c_(Yaw);
-  return k;
-}
-
-Matrix5d ShipMotion::station_damping() const {
-  const double h = station_height_;
-  Matrix5d b = Matrix5d::Zero();
-  b(Sway, Sway) = station_b_(Sway);
-  b(Sway, Roll) = b(Roll, Sway) = -h * station_b_(Sway);
-  b(Roll, Roll) = h * h * station_b_(Sway);
-  b(Yaw, Yaw) = station_b_(Yaw);
-  return b;
+  Matrix5d m = Matrix5d::Zero();
+  m(Sway, Sway) = coefficient(Sway);
+  m(Sway, Roll) = m(Roll, Sway) = -h * coefficient(Sway);
+  m(Roll, Roll) = h * h * coefficient(Sway);
+  m(Yaw, Yaw) = coefficient(Yaw);
+  return m;
 }
 
 double ShipMotion::viscous_roll_moment(double roll_rate) const {

@@ -256,8 +256,8 @@ class ShipMotion {
   // The station keeping as a linear spring and damper (force -K (x - x0) - B x', 5 x 5: sway
   // at the height of G, so with roll terms; yaw), for a frequency-domain twin
   // (seakeeping::RaoOptions::mooring_stiffness).
-  Matrix5d station_stiffness() const;
-  Matrix5d station_damping() const;
+  Matrix5d station_stiffness() const { return station_matrix(station_c_); }
+  Matrix5d station_damping() const { return station_matrix(station_b_); }
   double roll_b1() const { return b1_; }
   double roll_b2() const { return b2_; }
 
@@ -280,6 +280,7 @@ class ShipMotion {
   };
   // The forward-speed terms (header, "Forward speed"), once the zero-speed model is built.
   void set_up_speed();
+  Matrix5d station_matrix(const Vector5d& coefficient) const;
   Weights weights_for(double draft, double heel) const;
   Weights weights_at(const Vector5d& x) const;
   Vector5d diffraction(double t, double sway, const Weights& wts) const;
