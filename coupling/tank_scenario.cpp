@@ -683,7 +683,7 @@ std::vector<std::string> monitor_columns(const TankScenario& scenario) {
         break;
       case MonitorSpec::Kind::kFlow:
       case MonitorSpec::Kind::kSectionFlow:
-        add(m.name, {"q", "qw"});
+        add(m.name, {"q", "qw", "vw"});
         break;
       default:
         out.push_back(m.name);
@@ -739,10 +739,10 @@ std::vector<double> evaluate_monitors(const TankScenario& scenario, const ns::So
         break;
       }
       case MonitorSpec::Kind::kFlow: {
-        const auto flow =
-            ns::open_side_flow(grid, solver.face_topology(), f.velocity, f.alpha,
-                               solver.open_boundary_values(), m.side, m.lower, m.upper);
-        out.insert(out.end(), {flow.volume, flow.water});
+        const auto flow = ns::open_side_flow(grid, solver.face_topology(), f.velocity, f.alpha,
+                                             solver.open_boundary_values(), m.side, m.lower,
+                                             m.upper, &solver.passed_water());
+        out.insert(out.end(), {flow.volume, flow.water, flow.passed_water});
         break;
       }
       case MonitorSpec::Kind::kVent: {
@@ -756,8 +756,8 @@ std::vector<double> evaluate_monitors(const TankScenario& scenario, const ns::So
       }
       case MonitorSpec::Kind::kSectionFlow: {
         const auto flow = ns::section_flow(grid, solver.face_topology(), f.velocity, f.alpha,
-                                           m.axis, m.at, m.lower, m.upper);
-        out.insert(out.end(), {flow.volume, flow.water});
+                                           m.axis, m.at, m.lower, m.upper, &solver.passed_water());
+        out.insert(out.end(), {flow.volume, flow.water, flow.passed_water});
         break;
       }
     }

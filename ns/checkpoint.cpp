@@ -11,7 +11,8 @@ namespace seaflood::ns {
 
 namespace {
 
-constexpr char kMagic[8] = {'S', 'F', 'C', 'K', 'P', 'T', '0', '1'};
+constexpr char kMagic[8] = {'S', 'F', 'C', 'K', 'P', 'T', '0', '2'};
+constexpr char kMagicV1[8] = {'S', 'F', 'C', 'K', 'P', 'T', '0', '1'};
 constexpr char kEnd[8] = {'E', 'N', 'D', 'C', 'K', 'P', 'T', '.'};
 
 template <class T>
@@ -36,6 +37,7 @@ void write_solver_state(std::ostream& out, const RectilinearGrid& grid, const So
   put_array(out, state.fields.alpha);
   put_array(out, state.fields.pressure);
   for (int axis = 0; axis < 3; ++axis) put_array(out, state.fields.velocity[axis]);
+  for (int axis = 0; axis < 3; ++axis) put_array(out, state.passed_water[axis]);
   out.write(kEnd, sizeof kEnd);
 }
 
@@ -59,8 +61,10 @@ SolverState read_solver_state(std::istream& in, const RectilinearGrid& grid,
   };
   char magic[8];
   in.read(magic, sizeof magic);
-  if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0) {
-    throw std::runtime_error("checkpoint " + name + ": not a seaflood checkpoint (version 01)");
+  const bool v1 = in && std::memcmp(magic, kMagicV1, sizeof kMagicV1) == 0;
+  if (!in || (!v1 && std::memcmp(magic, kMagic, sizeof kMagic) != 0)) {
+    throw std::runtime_error("checkpoint " + name +
+                             ": not a seaflood checkpoint (versions 01 and 02)");
   }
   for (int axis = 0; axis < 3; ++axis) {
     std::int32_t n = 0;
@@ -87,6 +91,9 @@ SolverState read_solver_state(std::istream& in, const RectilinearGrid& grid,
   get_array(state.fields.alpha);
   get_array(state.fields.pressure);
   for (int axis = 0; axis < 3; ++axis) get_array(state.fields.velocity[axis]);
+  if (!v1) {
+    for (int axis = 0; axis < 3; ++axis) get_array(state.passed_water[axis]);
+  }
   char end[8];
   in.read(end, sizeof end);
   if (!in || std::memcmp(end, kEnd, sizeof kEnd) != 0) {

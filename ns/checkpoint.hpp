@@ -2,6 +2,7 @@
 // file, written atomically, that restarts a run to the same answer as an unbroken one.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <iosfwd>
 #include <string>
@@ -15,11 +16,16 @@ struct SolverState {
   double time = 0.0;
   long step_count = 0;
   FlowFields fields;
-  explicit SolverState(const RectilinearGrid& grid) : fields(grid) {}
+  // Solver::passed_water() at `time` (m^3 per face; zeros in a version-01 checkpoint).
+  std::array<Eigen::VectorXd, 3> passed_water;
+  explicit SolverState(const RectilinearGrid& grid) : fields(grid) {
+    for (int axis = 0; axis < 3; ++axis) passed_water[axis].setZero(grid.face_count(axis));
+  }
 };
 
-// Layout: "SFCKPT01", the three cell counts, time, step count, then alpha, pressure and
-// the three velocity arrays as raw doubles (native byte order), and a closing tag. Bitwise
+// Layout: "SFCKPT02", the three cell counts, time, step count, then alpha, pressure, the
+// three velocity arrays and the three passed-water arrays as raw doubles (native byte
+// order), and a closing tag ("SFCKPT01", read too, has no passed water). Bitwise
 // copies of the doubles, so a restart continues exactly.
 void write_checkpoint(const std::filesystem::path& path, const RectilinearGrid& grid,
                       const SolverState& state);

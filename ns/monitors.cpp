@@ -163,7 +163,8 @@ WallLoad wall_load(const RectilinearGrid& grid, const FaceTopology& faces,
 OpenSideFlow open_side_flow(const RectilinearGrid& grid, const FaceTopology& faces,
                             const std::array<Eigen::VectorXd, 3>& velocity,
                             const Eigen::VectorXd& alpha, const OpenBoundaryValues& open, Side side,
-                            const Eigen::Vector3d& lower, const Eigen::Vector3d& upper) {
+                            const Eigen::Vector3d& lower, const Eigen::Vector3d& upper,
+                            const std::array<Eigen::VectorXd, 3>* passed) {
   const int s = static_cast<int>(side);
   const int axis = s / 2;
   const bool at_upper = s % 2 == 1;
@@ -186,6 +187,7 @@ OpenSideFlow open_side_flow(const RectilinearGrid& grid, const FaceTopology& fac
                                  : alpha[inside];
       flow.volume += inflow;
       flow.water += inflow * alpha_f;
+      if (passed != nullptr) flow.passed_water += (at_upper ? -1.0 : 1.0) * (*passed)[axis][f];
     }
   return flow;
 }
@@ -231,7 +233,8 @@ int nearest_node(const RectilinearGrid& grid, int axis, double at) {
 OpenSideFlow section_flow(const RectilinearGrid& grid, const FaceTopology& faces,
                           const std::array<Eigen::VectorXd, 3>& velocity,
                           const Eigen::VectorXd& alpha, int axis, double at,
-                          const Eigen::Vector3d& lower, const Eigen::Vector3d& upper) {
+                          const Eigen::Vector3d& lower, const Eigen::Vector3d& upper,
+                          const std::array<Eigen::VectorXd, 3>* passed) {
   const int b1 = (axis + 1) % 3, b2 = (axis + 2) % 3;
   OpenSideFlow flow;
   std::array<int, 3> ijk{};
@@ -247,6 +250,7 @@ OpenSideFlow section_flow(const RectilinearGrid& grid, const FaceTopology& faces
                                  : faces.upper_cell(axis, ijk[0], ijk[1], ijk[2]);
       flow.volume += q;
       flow.water += q * alpha[donor];
+      if (passed != nullptr) flow.passed_water += (*passed)[axis][f];
     }
   return flow;
 }

@@ -65,14 +65,19 @@ WallLoad wall_load(const RectilinearGrid& grid, const FaceTopology& faces,
 // flow, each face's flux times the alpha that the volume-fraction transport gives it (the
 // inside cell's on outflow, the outside's from `open` on inflow). With the velocity and
 // alpha at the start of a step, water_flow times dt is the water the step lets in.
+// With `passed` (Solver::passed_water), also the water the transport itself moved through
+// the faces since the solver's start (or what a restore gave it), with the same sign: exact,
+// where the flows above are estimates.
 struct OpenSideFlow {
-  double volume = 0.0;  // m^3/s
-  double water = 0.0;   // m^3/s
+  double volume = 0.0;        // m^3/s
+  double water = 0.0;         // m^3/s
+  double passed_water = 0.0;  // m^3
 };
 OpenSideFlow open_side_flow(const RectilinearGrid& grid, const FaceTopology& faces,
                             const std::array<Eigen::VectorXd, 3>& velocity,
                             const Eigen::VectorXd& alpha, const OpenBoundaryValues& open, Side side,
-                            const Eigen::Vector3d& lower, const Eigen::Vector3d& upper);
+                            const Eigen::Vector3d& lower, const Eigen::Vector3d& upper,
+                            const std::array<Eigen::VectorXd, 3>* passed = nullptr);
 
 struct WaterInventory {
   double volume = 0.0;  // m^3 (per metre of y in 2-D if the y extent is 1 m)
@@ -93,7 +98,8 @@ WaterInventory water_inventory(const RectilinearGrid& grid, const Eigen::VectorX
 OpenSideFlow section_flow(const RectilinearGrid& grid, const FaceTopology& faces,
                           const std::array<Eigen::VectorXd, 3>& velocity,
                           const Eigen::VectorXd& alpha, int axis, double at,
-                          const Eigen::Vector3d& lower, const Eigen::Vector3d& upper);
+                          const Eigen::Vector3d& lower, const Eigen::Vector3d& upper,
+                          const std::array<Eigen::VectorXd, 3>* passed = nullptr);
 // The node index of that plane (the node nearest `at` on `axis`).
 int nearest_node(const RectilinearGrid& grid, int axis, double at);
 

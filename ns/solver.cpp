@@ -267,6 +267,15 @@ void Solver::initialise_pressure() {
   projection_.project(mixture_, 1.0, predicted_, fields_.pressure, &open_values_);
 }
 
+void Solver::set_passed_water(const std::array<Eigen::VectorXd, 3>& passed) {
+  for (int axis = 0; axis < 3; ++axis) {
+    if (passed[axis].size() != passed_water_[axis].size()) {
+      throw std::invalid_argument("NS solver: the saved passed water does not match this grid");
+    }
+  }
+  passed_water_ = passed;
+}
+
 void Solver::restore(const FlowFields& fields, double time, long step_count, double last_step) {
   if (fields.alpha.size() != fields_.alpha.size() ||
       fields.pressure.size() != fields_.pressure.size() ||

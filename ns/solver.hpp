@@ -87,6 +87,9 @@ class Solver {
   // fluxes, so the water an opening passed balances the volumes it joins to round-off.
   const std::array<Eigen::VectorXd, 3>& passed_water() const { return passed_water_; }
   void reset_passed_water();
+  // Continues the sums from `passed` (a checkpoint's, SolverState::passed_water) after a
+  // restore(), which zeroes them.
+  void set_passed_water(const std::array<Eigen::VectorXd, 3>& passed);
   // Pressure and inflow alpha on the open faces at time() (hydrostatic sides).
   OpenBoundaryValues open_boundary_values() const;
   // The effective gravity g - dU/dt for FaceWeight::kLevel, none otherwise.

@@ -92,6 +92,7 @@ int run_tank(const fs::path& case_file, const fs::path& out, const std::vector<s
   if (restart) {
     const auto state = ns::read_checkpoint(checkpoint_file, solver.grid());
     solver.restore(state.fields, state.time, state.step_count);
+    solver.set_passed_water(state.passed_water);  // (the flow monitors' exact sums)
     keep_rows_up_to(monitors_file, solver.time());
     series =
         std::make_unique<ns::PvdSeries>(ns::PvdSeries::reopen(out / "fields.pvd", solver.time()));
@@ -143,6 +144,7 @@ int run_tank(const fs::path& case_file, const fs::path& out, const std::vector<s
         state.time = t;
         state.step_count = solver.step_count();
         state.fields = solver.fields();
+        state.passed_water = solver.passed_water();
         ns::write_checkpoint(checkpoint_file, solver.grid(), state);
         last_checkpoint = t;
         t_checkpoint = next_multiple(scenario.checkpoint_every);

@@ -188,8 +188,8 @@ TEST(TankScenario, OpenSideSchemeAndLoadMonitorsReadAndEvaluate) {
     EXPECT_EQ(r.vof_time, seaflood::ns::CicsamAdvection::TimeScheme::kCrankNicolson);
   }
   ASSERT_EQ(s.solids.size(), 1u);
-  const std::vector<std::string> columns{"left.fx", "left.fz", "left.my", "w.volume",
-                                         "w.xc",    "w.zc",    "sea.q",   "sea.qw"};
+  const std::vector<std::string> columns{"left.fx", "left.fz", "left.my", "w.volume", "w.xc",
+                                         "w.zc",    "sea.q",   "sea.qw",  "sea.vw"};
   EXPECT_EQ(monitor_columns(s), columns);
   // Read back from resolved.toml: the same document.
   const auto r = read_tank_scenario(write_case("open-resolved.toml", resolved_toml(s)));
@@ -212,6 +212,7 @@ TEST(TankScenario, OpenSideSchemeAndLoadMonitorsReadAndEvaluate) {
   EXPECT_NEAR(v[5], (0.5 * 0.25 - 0.01 * 0.05) / volume, 1e-10);
   EXPECT_NEAR(v[6], 0.0, 1e-12);
   EXPECT_NEAR(v[7], 0.0, 1e-12);
+  EXPECT_EQ(v[8], 0.0);  // nothing passed yet
 }
 
 TEST(TankScenario, OpenSideBadInputNamesFileLineKey) {
@@ -280,7 +281,8 @@ TEST(TankScenario, CompartmentWaterAndSectionFlowMonitors) {
       "at = 0.61\n"  // snaps to the node plane z = 0.6, the plate's upper face
       "x = [0.2, 0.9]\n";
   const auto s = read_tank_scenario(write_case("compartment.toml", text));
-  const std::vector<std::string> columns{"low.volume", "low.xc", "low.zc", "hole.q", "hole.qw"};
+  const std::vector<std::string> columns{"low.volume", "low.xc",  "low.zc",
+                                         "hole.q",     "hole.qw", "hole.vw"};
   EXPECT_EQ(monitor_columns(s), columns);
   const auto r = read_tank_scenario(write_case("compartment-resolved.toml", resolved_toml(s)));
   auto body = [](const std::string& t) { return t.substr(t.find("kind = ")); };

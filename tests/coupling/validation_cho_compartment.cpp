@@ -102,6 +102,13 @@ TEST(ChoCompartment, SimplifiedModelFillsInAboutFourSecondsAsTheQuasiStaticModel
   const double entered = flow_integral(m);
   const double gained = m.at(last, "flood.volume");
   EXPECT_NEAR(entered, gained, 0.03 * gained);
+  // ... and against the water the transport itself passed through the damage (damage.vw,
+  // Solver::passed_water): the compartment has no other opening, so they are the same
+  // water to round-off at every row.
+  for (std::size_t r = 0; r <= last; r += 100) {
+    EXPECT_NEAR(m.at(r, "damage.vw"), m.at(r, "flood.volume"), 1e-12) << "t = " << m.at(r, "t");
+  }
+  EXPECT_NEAR(m.at(last, "damage.vw"), gained, 1e-12);
 
   // (b) The thesis: almost full after 4 s (95% here; measured 97.3%), and at the end the
   // inside level is the outside one within a cell.
@@ -153,6 +160,7 @@ TEST(ChoCompartment, SimplifiedModelInAStreamStillFillsToTheOutsideLevel) {
   std::printf("stream: gained %.5f m^3, flow integral %.5f (%.3f%%), final level %.4f m\n", gained,
               entered, 100.0 * (entered - gained) / gained, gained / kArea);
   EXPECT_NEAR(entered, gained, 0.03 * gained);
+  EXPECT_NEAR(m.at(m.rows.size() - 1, "damage.vw"), gained, 1e-12);  // exact, as above
   EXPECT_GT(volume_at(m, 4.0), 0.5 * full);
   EXPECT_NEAR(gained / kArea, kDraft, cell);
 }
