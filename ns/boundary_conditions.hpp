@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace seaflood::ns {
 
@@ -82,7 +83,7 @@ struct DomainBoundaries {
   double stream_factor(double t) const {
     if (stream_ramp <= 0.0 || t >= stream_ramp) return 1.0;
     if (t <= 0.0) return 0.0;
-    return 0.5 * (1.0 - std::cos(3.14159265358979323846 * t / stream_ramp));
+    return 0.5 * (1.0 - std::cos(std::numbers::pi * t / stream_ramp));
   }
   bool has_atmosphere() const {
     for (auto k : kind)

@@ -234,10 +234,6 @@ OpenBoundaryValues Solver::open_boundary_values() const {
   return OpenBoundaryValues(case_.grid, case_.boundaries, case_.fluids, gravity);
 }
 
-void Solver::set_stream_velocity(const Eigen::Vector3d& velocity) {
-  for (int axis = 0; axis < 3; ++axis) case_.boundaries.stream_velocity[axis] = velocity[axis];
-}
-
 void Solver::impose_stream(std::array<Eigen::VectorXd, 3>& velocity, double t,
                            double factor) const {
   if (stream_faces_.empty()) return;

@@ -95,9 +95,6 @@ class Solver {
   // The effective gravity g - dU/dt for FaceWeight::kLevel, none otherwise.
   std::optional<Eigen::Vector3d> level_gravity() const;
   FrameMotion frame_motion(double time) const;
-  // The uniform stream through the stream sides (boundary_conditions.hpp), m/s in grid axes,
-  // before its ramp: the coupling sets it from the ship's forward speed.
-  void set_stream_velocity(const Eigen::Vector3d& velocity);
 
  private:
   // Sets the normal velocity of every stream face to the stream's at time t (factor: 0 for
