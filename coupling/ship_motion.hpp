@@ -74,7 +74,10 @@ namespace seaflood::coupling {
 // -i U / w F_D,sway). Built for beam seas (and calm water), where the encounter frequency is
 // the wave's and the zero-speed database's diffraction holds; other headings are refused
 // (they need the wave field at the encounter frequency and a database at speed). The Ikeda
-// damping takes the speed through IkedaInput::speed (its lift and eddy components).
+// damping takes the speed through IkedaInput::speed (its lift and eddy components). At
+// speed the yaw has the Munk moment's negative stiffness U^2 A22 and potential flow no
+// course stability: a free yaw needs a station-keeping yaw spring above it (refused
+// otherwise).
 //
 // Not done here (documented limits):
 // - Forward speed in beam seas only (above); held coefficients only (not the database
