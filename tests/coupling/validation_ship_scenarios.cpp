@@ -186,8 +186,8 @@ TEST(ShipScenarios, IntactRaoAtForwardSpeedEqualsTheFrequencyDomain) {
   expect_raos_equal({0.4, 0.483, 0.7}, 5.0, true, {"motion.station_keeping_period_s=30"});
 }
 
-// At 5 m/s the Munk moment's negative yaw stiffness U0^2 A22 (about 2.5e8 N m/rad here) is
-// far above the scenario's 200 s yaw spring (about 1.6e7): a free yaw would diverge (it
+// At 5 m/s the Munk moment's negative yaw stiffness U0^2 A22 (2.0e8 N m/rad here) is
+// far above the scenario's 200 s yaw spring (3.4e7): a free yaw would diverge (it
 // did: roll 21 deg at 261 s), so the run is refused before it starts, with the remedy.
 TEST(ShipScenarios, FreeYawAtSpeedUnderASoftSpringIsRefused) {
   const auto sc = read_ship_scenario(kScenarios / "prr1-like-intact-rao.toml",
