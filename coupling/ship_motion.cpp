@@ -271,7 +271,7 @@ ShipMotion::ShipMotion(const seakeeping::Hull& hull, const seakeeping::HydroData
     // and the memory's part at low frequency, A22(0) - A22(inf)); potential flow has no
     // directional stability, which a ship gets from its rudder and its hull's lift. Free yaw
     // needs a yaw spring (station keeping, or course keeping) above it.
-    const double w_low = 0.05;  // rad/s, the low end of the databases' frequencies
+    const double w_low = db.omegas.front();  // rad/s, the database's lowest frequency
     const double a22_low = ss_.states() > 0 ? ss_.response(w_low)(Sway, Sway).imag() / w_low : 0.0;
     const double munk = options_.speed * options_.speed * (added_mass_inf_(Sway, Sway) + a22_low);
     if (!(station_c_(Yaw) > munk)) {
