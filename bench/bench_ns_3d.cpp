@@ -3,13 +3,16 @@
 // timing executable, one configuration per process so that its peak memory is its own.
 //
 //   bench_ns_3d --cells 100000 --solver cg_mg --steps 10 [--t-start 0.3] [--solve-only]
+//               [--rolling]
 //
 // Prints: cells, the time of each phase, microseconds per cell per time step, pressure
 // iterations per step, peak RSS above the process's start (KB per cell), and a
 // comparison of the three pressure solvers on one system taken from the last step:
 // time per solve from a warm start (the previous pressure) and from zero, iterations.
 // --solve-only skips the time steps' timing; --compare lists the solvers to compare
-// (default: the --solver one only, e.g. --compare cholmod,cg,cg_mg).
+// (default: the --solver one only, e.g. --compare cholmod,cg,cg_mg). --rolling puts the
+// tank in a frame that rolls about its x axis (10 deg at 0.5 rad/s, about the tank's centre),
+// so that the step pays for the rotating frame's terms of Eq. (E.4) as a ship's CFD does.
 #include <sys/resource.h>
 
 #include <chrono>
@@ -55,7 +58,7 @@ ns::PressureSolverKind parse_kind(const std::string& name) {
 // scenarios/dambreak-kleefsman-3d.toml: water x in [1.992, 3.22], z < 0.55; box
 // x in [0.6635, 0.8245], y in [0.2955, 0.6985], z < 0.161; open top. Uniform cells of the
 // size that gives about `target_cells` cells.
-ns::NsCase kleefsman_case(double target_cells, ns::PressureSolverKind kind) {
+ns::NsCase kleefsman_case(double target_cells, ns::PressureSolverKind kind, bool rolling) {
   const double cell = std::cbrt(3.22 / target_cells);
   const int nx = static_cast<int>(std::lround(3.22 / cell));
   const int ny = static_cast<int>(std::lround(1.0 / cell));
@@ -76,6 +79,19 @@ ns::NsCase kleefsman_case(double target_cells, ns::PressureSolverKind kind) {
   c.time_step.courant_limit = 0.25;
   c.time_step.max_step = 2e-3;
   c.pressure_solver = kind;
+  if (rolling) {
+    // phi(t) = phi0 sin(w t): angular velocity and acceleration about x, gravity turned.
+    const double phi0 = 10.0 * 3.14159265358979 / 180.0, w = 0.5;
+    c.frame_motion = [=](double t) {
+      ns::FrameMotion m;
+      const double phi = phi0 * std::sin(w * t);
+      m.angular_velocity = Eigen::Vector3d(phi0 * w * std::cos(w * t), 0, 0);
+      m.angular_acceleration = Eigen::Vector3d(-phi0 * w * w * std::sin(w * t), 0, 0);
+      m.gravity = Eigen::Vector3d(0, -9.81 * std::sin(phi), -9.81 * std::cos(phi));
+      return m;
+    };
+    c.frame_origin = Eigen::Vector3d(1.61, 0.5, 0.5);
+  }
   return c;
 }
 
@@ -84,7 +100,7 @@ ns::NsCase kleefsman_case(double target_cells, ns::PressureSolverKind kind) {
 int main(int argc, char** argv) {
   double cells = 1e5, t_start = 0.0;
   int steps = 10;
-  bool solve_only = false;
+  bool solve_only = false, rolling = false;
   std::string solver_name = "cg_mg", compare;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
@@ -107,9 +123,11 @@ int main(int argc, char** argv) {
       compare = value();
     } else if (arg == "--solve-only") {
       solve_only = true;
+    } else if (arg == "--rolling") {
+      rolling = true;
     } else {
       std::cerr << "usage: bench_ns_3d --cells N --solver cholmod|cg|cg_mg --steps K"
-                   " [--t-start T] [--solve-only] [--compare a,b,c]\n";
+                   " [--t-start T] [--solve-only] [--compare a,b,c] [--rolling]\n";
       return 2;
     }
   }
@@ -117,7 +135,7 @@ int main(int argc, char** argv) {
   const long rss_start = peak_rss_kb();
 
   auto start = Clock::now();
-  ns::Solver solver(kleefsman_case(cells, parse_kind(solver_name)));
+  ns::Solver solver(kleefsman_case(cells, parse_kind(solver_name), rolling));
   const double setup_s = seconds_since(start);
   const auto& grid = solver.grid();
   const double n_cells = grid.cell_count();

@@ -109,6 +109,8 @@ ns::FrameMotion CfdFloodwater::frame_motion(double t) const {
 }
 
 // The NS solver over the domain, its water not yet set (start() or restore_state() does).
+long CfdFloodwater::ns_step_count() const { return solver_ ? solver_->step_count() : 0; }
+
 void CfdFloodwater::make_solver() {
   ns::NsCase c(domain_.grid);
   c.boundaries = domain_.boundaries;

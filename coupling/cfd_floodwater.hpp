@@ -133,7 +133,9 @@ class CfdFloodwater final : public FloodwaterModel {
   // "cfd domain: nx x ny x nz cells, ... fluid (per compartment, sea), openings ..."
   std::string describe() const override;
   const NsDomain& domain() const { return domain_; }
-  const ns::Solver& solver() const { return *solver_; }
+  const ns::Solver& solver() const { return *solver_; }  // (made when the run starts)
+  // NS steps taken so far (0 before the run starts; a restored run's count from its start).
+  long ns_step_count() const;
   // The CFD load of the last coupling step, before the mass partition (generalised, O).
   const seakeeping::Vector5d& cfd_load() const { return cfd_load_; }
 

@@ -282,7 +282,7 @@ ShipMotion::ShipMotion(const seakeeping::Hull& hull, const seakeeping::HydroData
         << " N m/rad: the free yaw is unstable (potential flow has no course stability). Hold "
            "yaw (leave it out of motion.free) or shorten motion.station_keeping_period_s (the "
            "spring grows as its inverse square)";
-      throw std::invalid_argument(m.str());
+      throw UnstableYawError(m.str());
     }
   }
   const auto nf = static_cast<Eigen::Index>(free_dofs_.size());

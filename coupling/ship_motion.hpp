@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -212,11 +213,20 @@ struct CouplingCheckpoint {
   const CouplingState* resume = nullptr;
 };
 
+// Thrown for a free yaw at forward speed whose yaw spring is below the Munk moment's
+// negative stiffness (see the forward-speed notes above): the case's station keeping, not
+// its waves or database, is what to change.
+class UnstableYawError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
 class ShipMotion {
  public:
   // The hull, database and floodwater model must outlive the ShipMotion. Throws
   // std::invalid_argument on a database whose condition, heading or frequencies cannot
-  // serve the wave, or a heading not in the database.
+  // serve the wave, or a heading not in the database; UnstableYawError (one) for a free yaw
+  // that the Munk moment makes unstable.
   ShipMotion(const seakeeping::Hull& hull, const seakeeping::HydroDatabase& db,
              const seakeeping::IncidentWave& wave, FloodwaterModel& floodwater,
              ShipMotionOptions options = {});

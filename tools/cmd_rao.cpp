@@ -2,6 +2,7 @@
 // (threads), harmonic fits once the transient has died out, rao.csv and a plot; resumable.
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -18,12 +19,14 @@
 #include "core/atomic_file.hpp"
 #include "core/input_error.hpp"
 #include "core/toml_reader.hpp"
+#include "coupling/cfd_floodwater.hpp"
 #include "coupling/motion_analysis.hpp"
 #include "coupling/ship_run.hpp"
 #include "coupling/ship_scenario.hpp"
 #include "tools/cli_args.hpp"
 #include "tools/commands.hpp"
 #include "tools/mpi_ranks.hpp"
+#include "tools/progress.hpp"
 #include "tools/ship_checkpoint.hpp"
 #include "tools/ship_outputs.hpp"
 
@@ -34,7 +37,8 @@ namespace fs = std::filesystem;
 namespace {
 
 const char* kUsage =
-    "usage: seaflood rao CASE.toml --omegas LIST --out DIR [--threads N] [--set key=value ...]\n"
+    "usage: seaflood rao CASE.toml --omegas LIST --out DIR [--threads N] [--progress S]\n"
+    "                   [--set key=value ...]\n"
     "\n"
     "Runs the ship case (kind \"ship\", waves.type = \"regular\": its height and heading) once "
     "per\n"
@@ -49,6 +53,9 @@ const char* kUsage =
     "wave elevation at the origin) after each frequency, and DIR/rao.png at the end.\n"
     "A stopped sweep resumes with the same command: finished frequencies are kept, and a CFD\n"
     "frequency continues from its folder's checkpoint.bin (every time.checkpoint_every s).\n"
+    "A frequency that runs long (a CFD one: hours) reports a progress line every S s of wall\n"
+    "time (--progress, default 60; 0: every output sample): simulated time of time.end, roll,\n"
+    "wall time, ETA, and for CFD the mean NS step.\n"
     "\n"
     "  mpirun -np R seaflood rao ...   (seaflood built with Open MPI) deals the frequencies\n"
     "  round-robin over R ranks, on one machine or several that share DIR; each rank runs its\n"
@@ -119,8 +126,10 @@ void write_rao_csv(const fs::path& file, const std::map<double, RaoRow>& rows) {
 // does (time.checkpoint_every) and continues from its folder's checkpoint when a stopped
 // sweep is resumed; the fit reads the motions back from motions.csv, so that a continued
 // frequency gives the result of an unbroken one.
+// A progress line (tools/progress.hpp) goes to `say` each time progress_every s of wall
+// time have passed in this frequency (0: after every output sample).
 RaoRow run_frequency(const coupling::ShipSetup& setup, double omega, const fs::path& dir,
-                     const std::function<void(const std::string&)>& say) {
+                     double progress_every, const std::function<void(const std::string&)>& say) {
   const auto& sc = setup.scenario;
   const auto wave = coupling::case_wave(sc, setup.hull.gravity, omega);
   coupling::ShipSimulation sim(setup, wave);
@@ -141,9 +150,25 @@ RaoRow run_frequency(const coupling::ShipSetup& setup, double omega, const fs::p
   ShipOutputs outputs(dir, sim.floodwater().output_columns(), resume.has_value());
   const coupling::CouplingCheckpoint checkpoint =
       ship_checkpointing(sc, checkpoint_file, sim.floodwater(), resume ? &*resume : nullptr);
+  const auto* cfd_model = dynamic_cast<const coupling::CfdFloodwater*>(&sim.floodwater());
+  const long ns_steps_at_start = cfd_model ? cfd_model->ns_step_count() : 0;
+  const double t_start = resume ? static_cast<double>(resume->step) * sc.coupling_step : 0.0;
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto last = wall0;
+  std::ostringstream label;
+  label << "omega " << omega << " rad/s: ";
   sim.run(
       [&](const coupling::ShipMotionSample& s) {
         outputs.write(s, wave.elevation(0.0, 0.0, s.t));  // unramped: the phase reference
+        const auto now = std::chrono::steady_clock::now();
+        if (std::chrono::duration<double>(now - last).count() >= progress_every &&
+            s.t < sc.end_time - 1e-9) {
+          last = now;
+          say(label.str() + ship_progress_line(s.t, sc.end_time, s.x(seakeeping::Roll) * kDeg,
+                                               std::chrono::duration<double>(now - wall0).count(),
+                                               t_start, cfd_model ? cfd_model->ns_step_count() : -1,
+                                               ns_steps_at_start));
+        }
       },
       cfd ? &checkpoint : nullptr);
   const auto m = read_motion_columns(dir / "motions.csv",
@@ -195,9 +220,11 @@ int cmd_rao(const std::vector<std::string>& argv) {
   const auto omegas = args.numbers("--omegas");
   const int threads = args.integer_or(
       "--threads", std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
+  const double progress_every = args.number_or("--progress", 60.0);
   args.reject_unknown();
   if (args.positional().size() != 1) throw UsageError("give one case file");
   if (threads < 1) throw UsageError("--threads must be >= 1");
+  if (!(progress_every >= 0.0)) throw UsageError("--progress is a wall time in s, >= 0");
   for (double w : omegas) {
     if (!(w > 0.0) || !std::isfinite(w)) throw UsageError("--omegas: frequencies are > 0 (rad/s)");
   }
@@ -257,10 +284,11 @@ int cmd_rao(const std::vector<std::string>& argv) {
     for (std::size_t i = next++; i < pending.size(); i = next++) {
       const double w = pending[i];
       try {
-        const RaoRow r = run_frequency(setup, w, out / folder_name(w), [&](const std::string& m) {
-          std::lock_guard<std::mutex> g(lock);
-          say(m);
-        });
+        const RaoRow r = run_frequency(setup, w, out / folder_name(w), progress_every,
+                                       [&](const std::string& m) {
+                                         std::lock_guard<std::mutex> g(lock);
+                                         say(m);
+                                       });
         std::lock_guard<std::mutex> g(lock);
         rows[w] = r;
         if (ranks.rank() == 0) write_rao_csv(out / "rao.csv", rows);

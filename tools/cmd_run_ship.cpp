@@ -21,6 +21,7 @@
 #include "coupling/ship_scenario.hpp"
 #include "tools/cli_args.hpp"
 #include "tools/commands.hpp"
+#include "tools/progress.hpp"
 #include "tools/ship_checkpoint.hpp"
 #include "tools/ship_outputs.hpp"
 #include "tools/vtk_snapshot.hpp"
@@ -34,6 +35,9 @@ std::unique_ptr<coupling::ShipSimulation> make_simulation(const coupling::ShipSe
                                                           const seakeeping::IncidentWave& wave) {
   try {
     return std::make_unique<coupling::ShipSimulation>(setup, wave);
+  } catch (const coupling::UnstableYawError& e) {
+    throw core::InputError(setup.scenario.source.string(), 0, "motion.station_keeping_period_s",
+                           e.what());
   } catch (const std::invalid_argument& e) {
     throw core::InputError(setup.scenario.source.string(), 0, "waves / database", e.what());
   }
@@ -109,6 +113,7 @@ int run_ship(const fs::path& case_file, const fs::path& out, const std::vector<s
 
   const auto wall0 = std::chrono::steady_clock::now();
   auto last = wall0;
+  const long ns_steps_at_start = cfd ? cfd->ns_step_count() : 0;
   const bool terminal = isatty(fileno(stderr)) != 0;
   const double end = scenario.end_time;
   double ramp_t = scenario.waves.ramp;
@@ -129,11 +134,9 @@ int run_ship(const fs::path& case_file, const fs::path& out, const std::vector<s
           if (std::chrono::duration<double>(now - last).count() > (terminal ? 0.5 : 10.0)) {
             last = now;
             const double wall = std::chrono::duration<double>(now - wall0).count();
-            char line[160];
-            std::snprintf(line, sizeof line,
-                          "t = %.1f of %.1f s, roll %.2f deg, wall %.1f s, ETA %.0f s", s.t, end,
-                          s.x(seakeeping::Roll) * 180 / std::numbers::pi, wall,
-                          wall / std::max(s.t - t_start, 1e-9) * (end - s.t));
+            const std::string line =
+                ship_progress_line(s.t, end, s.x(seakeeping::Roll) * 180 / std::numbers::pi, wall,
+                                   t_start, cfd ? cfd->ns_step_count() : -1, ns_steps_at_start);
             std::cerr << (terminal ? "\r" : "") << "seaflood run: " << line
                       << (terminal ? "   " : "\n") << std::flush;
           }

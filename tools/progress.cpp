@@ -31,4 +31,19 @@ void Progress::update(std::size_t done, std::size_t total) {
   }
 }
 
+std::string ship_progress_line(double t, double end, double roll_deg, double wall_s, double t_start,
+                               long ns_steps, long ns_steps_at_start) {
+  const double done = t - t_start;
+  char line[200];
+  int n =
+      std::snprintf(line, sizeof line, "t = %.1f of %.1f s, roll %.2f deg, wall %.1f s, ETA %.0f s",
+                    t, end, roll_deg, wall_s, done > 0.0 ? wall_s / done * (end - t) : 0.0);
+  const long steps = ns_steps - ns_steps_at_start;
+  if (ns_steps >= 0 && steps > 0 && n > 0 && n < static_cast<int>(sizeof line)) {
+    std::snprintf(line + n, sizeof line - static_cast<std::size_t>(n), ", NS step %.2g ms",
+                  1e3 * done / static_cast<double>(steps));
+  }
+  return line;
+}
+
 }  // namespace seaflood::cli

@@ -22,4 +22,11 @@ class Progress {
   std::chrono::steady_clock::time_point start_;
 };
 
+// One line on a time-stepping ship run: "t = 95.0 of 300.0 s, roll -3.40 deg, wall 1200 s,
+// ETA 3000 s", and for a CFD run ", NS step 8.1 ms" (the mean over this process's steps, so
+// that a user sees what the Courant limit allows). t_start: the time this process began at
+// (a restart's); ns_steps < 0: no CFD.
+std::string ship_progress_line(double t, double end, double roll_deg, double wall_s, double t_start,
+                               long ns_steps, long ns_steps_at_start);
+
 }  // namespace seaflood::cli

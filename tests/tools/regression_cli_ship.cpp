@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "tests/csv_table.hpp"
 #include "tests/scratch_dir.hpp"
 #include "tests/tools/cli_runner.hpp"
 
@@ -96,6 +97,8 @@ TEST(CliShip, BadShipCasesNameTheKeyAndWriteNothing) {
        "floodwater.initial_volumes_m3.DB2"},
       {rao + " --set 'motion.free=[\"surge\"]'", "motion.free"},
       {rao + " --set time.end=-1", "time.end"},
+      // At 5 m/s the Munk moment overcomes the 200 s yaw spring (ShipMotion's refusal).
+      {rao + " --set motion.speed_m_s=5.0", "motion.station_keeping_period_s"},
       {kScen + "prr1-like-damaged-decay-cfd.toml --set 'floodwater.cfd.air=\"steam\"'",
        "floodwater.cfd.air"},
   };
@@ -387,10 +390,30 @@ TEST(CliShip, RaoSweepContinuesAStoppedCfdFrequencyFromItsCheckpoint) {
   // As if stopped after the checkpoint at 8 s.
   fs::remove(b / "omega_1.0000" / "result.toml");
   fs::remove(b / "rao.csv");
-  const auto r = run(sweep + " --set time.end=12 --out " + b.string());
+  // (--progress 0: a progress line after every output sample, which changes no file.)
+  const auto r = run(sweep + " --set time.end=12 --progress 0 --out " + b.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("continuing from its checkpoint at t = 8 s"), std::string::npos)
       << r.output;
+  // The progress counts from the checkpoint's time: its last line (t = 11.9 s) gives the
+  // mean NS step since 8 s, which flooding.csv's step count gives too (to the line's two
+  // digits).
+  EXPECT_NE(r.output.find("omega 1 rad/s: t = 8.1 of 12.0 s, roll "), std::string::npos)
+      << r.output;
+  const auto at = r.output.rfind("t = 11.9 of 12.0 s");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const auto ns_at = r.output.find(", NS step ", at);
+  ASSERT_NE(ns_at, std::string::npos) << r.output;
+  const double step_ms = std::stod(r.output.substr(ns_at + 10));
+  const auto rows = seaflood::test::read_csv_table(b / "omega_1.0000" / "flooding.csv");
+  double steps_8 = -1, steps_119 = -1;
+  for (std::size_t i = 0; i < rows.rows.size(); ++i) {
+    const double t = rows.at(i, "t");
+    if (std::abs(t - 8.0) < 1e-6) steps_8 = rows.at(i, "cfd.steps");
+    if (std::abs(t - 11.9) < 1e-6) steps_119 = rows.at(i, "cfd.steps");
+  }
+  ASSERT_GT(steps_119, steps_8) << "flooding.csv rows at 8 and 11.9 s";
+  EXPECT_NEAR(step_ms, 1e3 * 3.9 / (steps_119 - steps_8), 0.05 * step_ms);
   for (const char* f :
        {"motions.csv", "loads.csv", "flooding.csv", "result.toml", "checkpoint.bin"}) {
     EXPECT_EQ(slurp(a / "omega_1.0000" / f), slurp(b / "omega_1.0000" / f)) << f;
