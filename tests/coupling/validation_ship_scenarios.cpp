@@ -197,7 +197,7 @@ TEST(ShipScenarios, FreeYawAtSpeedUnderASoftSpringIsRefused) {
   try {
     ShipSimulation sim(setup, wave);
     ADD_FAILURE() << "a free yaw at 5 m/s under the 200 s spring was accepted";
-  } catch (const std::invalid_argument& e) {
+  } catch (const UnstableYawError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("Munk"), std::string::npos) << what;
     EXPECT_NE(what.find("station_keeping_period_s"), std::string::npos) << what;
