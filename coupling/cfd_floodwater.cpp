@@ -108,9 +108,9 @@ ns::FrameMotion CfdFloodwater::frame_motion(double t) const {
   return m;
 }
 
-// The NS solver over the domain, its water not yet set (start() or restore_state() does).
 long CfdFloodwater::ns_step_count() const { return solver_ ? solver_->step_count() : 0; }
 
+// The NS solver over the domain, its water not yet set (start() or restore_state() does).
 void CfdFloodwater::make_solver() {
   ns::NsCase c(domain_.grid);
   c.boundaries = domain_.boundaries;

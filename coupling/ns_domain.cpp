@@ -68,6 +68,30 @@ Eigen::VectorXd axis_nodes(double lo, double hi, std::vector<double> planes, dou
 
 namespace {
 
+// The planes of a compartment's faces that lie on a grid plane (their normal within about
+// 2.6 deg of an axis: a box's six, a prism's ends, its section's flat bottom and vertical
+// sides), at the face's outermost vertex (a nearly flat face's extreme: the shell's, the
+// keel's). Not the extremes of an inclined face: the tip of a bilge is no wall,
+// and a node there only cut the cells beside it in two (the prr1-like double bottom's
+// 13.44 m beside the shell's 13.86 m halved the cells where the hold breathes through its
+// damage, and with them the Courant step; docs/validation/cfd-coupling.md).
+void add_wall_planes(const ConvexPolyhedron& shape, std::array<std::vector<double>, 3>& planes) {
+  constexpr double kAligned = 0.999;  // |n_a| of a face taken as normal to axis a
+  for (const auto& face : shape.faces) {
+    const Eigen::Vector3d n = face_normal(shape, face);
+    for (int a = 0; a < 3; ++a) {
+      if (std::abs(n[a]) < kAligned) continue;
+      double outer = n[a] > 0 ? -std::numeric_limits<double>::infinity()
+                              : std::numeric_limits<double>::infinity();
+      for (int v : face) {
+        const double x = shape.vertices[static_cast<std::size_t>(v)][a];
+        outer = n[a] > 0 ? std::max(outer, x) : std::min(outer, x);
+      }
+      planes[a].push_back(outer);
+    }
+  }
+}
+
 // The in-plane axes of an opening: its width along the first, its height along the second.
 std::array<int, 2> in_plane_axes(const Opening& o) {
   if (o.kind == OpeningKind::kVertical) return {o.normal_axis == 0 ? 1 : 0, 2};
@@ -137,14 +161,11 @@ NsDomain build_ns_domain(const Compartments& compartments, const NsDomainOptions
   Eigen::Vector3d hi = -lo;
   std::array<std::vector<double>, 3> planes;
   for (int c : included) {
-    const Eigen::AlignedBox3d box = bounding_box(compartments.compartments[c].shape);
-    const Eigen::Vector3d cmin = box.min(), cmax = box.max();
-    lo = lo.cwiseMin(cmin);
-    hi = hi.cwiseMax(cmax);
-    for (int a = 0; a < 3; ++a) {
-      planes[a].push_back(cmin[a]);
-      planes[a].push_back(cmax[a]);
-    }
+    const ConvexPolyhedron& shape = compartments.compartments[c].shape;
+    const Eigen::AlignedBox3d box = bounding_box(shape);
+    lo = lo.cwiseMin(box.min());
+    hi = hi.cwiseMax(box.max());
+    add_wall_planes(shape, planes);
   }
   if (options.sea) {
     lo = lo.cwiseMin(options.sea->min);

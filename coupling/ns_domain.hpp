@@ -14,13 +14,14 @@
 
 namespace seaflood::coupling {
 
-// How the grid is laid out. Each axis gets a node on every plane where a compartment ends
-// (its least and greatest coordinate: decks, bulkheads, the ends of a prism), planes closer
-// than merge_fraction * the local cell merged into one (so no sliver cells hold the time
-// step down), and each interval between two planes is divided into cells no wider than
-// `cell`. A compartment's walls then lie on grid planes where they are axis-aligned; an
-// inclined shell (a prism's bilge) is a staircase of whole cells, each cell belonging to the
-// compartment that holds its centre.
+// How the grid is laid out. Each axis gets a node on every plane in which a compartment's
+// face lies (decks, bulkheads, the ends of a prism, its section's flat bottom and vertical
+// sides; faces within about 2.6 deg of the plane count, but not the tip of an inclined face
+// such as a bilge's), planes closer than merge_fraction * the local cell merged into one
+// (so no sliver cells hold the time step down), and each interval between two planes is
+// divided into cells no wider than `cell`. A compartment's walls then lie on grid planes
+// where they are axis-aligned; an inclined shell (a prism's bilge) is a staircase of whole
+// cells, each cell belonging to the compartment that holds its centre.
 //
 // Local refinement (issue 5; the thesis meshes its openings and the free surface at 0.01 m
 // and grades away by about 1.2, Secs. 8.3-8.4): with opening_cell below cell, every open

@@ -352,7 +352,14 @@ void Solver::advance_to(double end_time) {
   // A step shorter than 1e-12 s is not worth taking (round-off of the time sum).
   while (time_ < end_time - 1e-12) {
     const double left = end_time - time_, limit = step_limit();
-    take_step(left > limit && left < 2.0 * limit ? 0.5 * left : std::min(left, limit));
+    // What is left within round-off of one step is one step: the time's sum is not exact,
+    // and 0.05 s in steps of at most 0.01 s left 0.0100000000000002 after four, which as
+    // "more than one step" became two of 0.005 s (six steps where five do).
+    if (left <= limit * (1.0 + 1e-9)) {
+      take_step(left);
+    } else {
+      take_step(left < 2.0 * limit ? 0.5 * left : limit);
+    }
   }
 }
 

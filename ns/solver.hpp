@@ -39,11 +39,11 @@ class Solver {
   // needing dt below min_step, alpha out of [0, 1] by more than 1e-6), saying when.
   void step(double max_step = std::numeric_limits<double>::infinity());
   // Steps until time() reaches end_time. What is left when it is under two steps of the
-  // Courant limit is taken as two equal steps, so that no step is a sliver: with
-  // compressible air the pressure matrix's diagonal grows as 1 / dt^2, and a step of 6e-6 s
-  // after one of 9e-4 s made every coupling weak, stalled the multigrid's aggregation and
-  // had the whole matrix factorised (26 MB and one slow step on the box barge; docs/
-  // validation/cfd-coupling.md).
+  // Courant limit (and more than one, beyond round-off) is taken as two equal steps, so
+  // that no step is a sliver: with compressible air the pressure matrix's diagonal grows
+  // as 1 / dt^2, and a step of 6e-6 s after one of 9e-4 s made every coupling weak, stalled
+  // the multigrid's aggregation and had the whole matrix factorised (26 MB and one slow
+  // step on the box barge; docs/validation/cfd-coupling.md).
   void advance_to(double end_time);
 
   double time() const { return time_; }

@@ -216,3 +216,38 @@ TEST(NsDomain, TheSeaBoxIsSeaWithOpenSidesAndTheDamageJoinsIt) {
   EXPECT_EQ(d.openings[0].faces.size(), 8u);
   EXPECT_NEAR(d.openings[0].area, 0.02, 1e-12);
 }
+
+// The prr1-like double bottom and hold (prisms; hulls/prr1-like/compartments.toml) on 0.4 m
+// cells inside a box of sea: nodes lie on the planes of their faces normal to an axis (the
+// hold's vertical shell at y = 13.8629 m, its bulkhead at -12.3 m, the tank top at 2 m, the
+// deck at 9 m, the keel's nearly flat bottom at 0.0375 m), but not at the tip of the bilge
+// (y = +-13.4378 m, the double bottom's least and greatest y), which as a node cut the cells
+// beside the shell in two and halved the Courant step where the hold breathes through its
+// damage (docs/validation/cfd-coupling.md).
+TEST(NsDomain, NodesLieOnFacePlanesNotOnTheTipOfABilge) {
+  const Compartments cs = read_compartments(fs::path(SEAFLOOD_SOURCE_DIR) / "hulls" / "prr1-like" /
+                                            "compartments.toml");
+  NsDomainOptions o;
+  o.cell = 0.4;
+  o.compartments = {"DB", "hold"};
+  o.sea = NsDomainOptions::SeaBox{Eigen::Vector3d(-6.0, -14.5, -2.0),
+                                  Eigen::Vector3d(11.0, 16.0, 10.0)};
+  const NsDomain d = build_ns_domain(cs, o);
+  auto has_node = [&](int axis, double x) {
+    const Eigen::VectorXd& n = d.grid.nodes(axis);
+    return ((n.array() - x).abs() < 1e-9).any();
+  };
+  EXPECT_TRUE(has_node(1, 13.8629));
+  EXPECT_TRUE(has_node(1, -12.3));
+  EXPECT_TRUE(has_node(2, 2.0));
+  EXPECT_TRUE(has_node(2, 9.0));
+  EXPECT_TRUE(has_node(2, 0.0375));
+  EXPECT_TRUE(has_node(0, -5.5));
+  EXPECT_TRUE(has_node(0, 10.5));
+  // Neither bilge tip is a node, and no cell across the breadth is under 0.3 m: the planes
+  // at -14.5, -12.3, 13.8629 and 16 m leave intervals cut into cells of 0.36-0.4 m (with a
+  // node at 13.4378 the 0.425 m beside the shell were two cells of 0.21 m).
+  EXPECT_FALSE(has_node(1, 13.4378));
+  EXPECT_FALSE(has_node(1, -13.4378));
+  EXPECT_GT(d.grid.widths(1).minCoeff(), 0.3);
+}

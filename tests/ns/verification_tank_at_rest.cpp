@@ -136,3 +136,23 @@ TEST(SolverRestore, ContinuesToTheSameAnswerAsAnUnbrokenRun) {
 
 }  // namespace
 }  // namespace seaflood::ns
+
+namespace seaflood::ns {
+namespace {
+
+// advance_to in coupling steps (as the CFD floodwater model steps): a tank at rest, where
+// only max_step bounds the step, takes exactly 0.05 / 0.01 = 5 steps per 0.05 s. The time's
+// sum is not exact; before what is left within round-off of one step counted as one, four
+// steps of 0.01 left 0.0100000000000002, which became two steps of 0.005 (six where five do,
+// in some of the intervals: 11-12 steps per 0.1 s on the prr1-like CFD in waves).
+TEST(TankAtRestSteps, CouplingIntervalsTakeWholeStepsDespiteRoundOff) {
+  NsCase tank = testing::still_tank_case(1.0, 1.0, 0.5, 20, 20);
+  tank.time_step.max_step = 0.01;
+  Solver solver(tank);
+  for (int k = 1; k <= 40; ++k) solver.advance_to(0.05 * k);
+  EXPECT_EQ(solver.step_count(), 200);
+  EXPECT_NEAR(solver.time(), 2.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace seaflood::ns
