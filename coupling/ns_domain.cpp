@@ -71,10 +71,10 @@ namespace {
 // The planes of a compartment's faces that lie on a grid plane (their normal within about
 // 2.6 deg of an axis: a box's six, a prism's ends, its section's flat bottom and vertical
 // sides), at the face's outermost vertex (a nearly flat face's extreme: the shell's, the
-// keel's). Not the extremes of an inclined face: the tip of a bilge is no wall,
-// and a node there only cut the cells beside it in two (the prr1-like double bottom's
-// 13.44 m beside the shell's 13.86 m halved the cells where the hold breathes through its
-// damage, and with them the Courant step; docs/validation/cfd-coupling.md).
+// keel's). Not the extremes of an inclined face: the tip of a bilge is no wall, and a node
+// there only cut the cells beside it in two (the prr1-like double bottom's 13.44 m beside
+// the shell's 13.86 m halved the cells where the hold breathes through its damage, and
+// with them the Courant step; docs/validation/cfd-coupling.md).
 void add_wall_planes(const ConvexPolyhedron& shape, std::array<std::vector<double>, 3>& planes) {
   constexpr double kAligned = 0.999;  // |n_a| of a face taken as normal to axis a
   for (const auto& face : shape.faces) {
