@@ -136,13 +136,14 @@ RaoRow run_frequency(const coupling::ShipSetup& setup, double omega, const fs::p
   const bool cfd = sc.floodwater == "cfd";
   const fs::path checkpoint_file = dir / "checkpoint.bin";
   std::optional<coupling::CouplingState> resume;
+  double t_start = 0.0;  // s, where this run begins (a resumed one at its checkpoint)
   if (cfd && fs::exists(checkpoint_file) && fs::exists(dir / "motions.csv")) {
     resume = read_ship_checkpoint(checkpoint_file, sim.floodwater());
-    const double t_resume = static_cast<double>(resume->step) * sc.coupling_step;
+    t_start = static_cast<double>(resume->step) * sc.coupling_step;
     std::ostringstream m;
-    m << "omega " << omega << " rad/s: continuing from its checkpoint at t = " << t_resume << " s";
+    m << "omega " << omega << " rad/s: continuing from its checkpoint at t = " << t_start << " s";
     say(m.str());
-    keep_ship_rows_up_to(dir, t_resume, sc.output_every);
+    keep_ship_rows_up_to(dir, t_start, sc.output_every);
   } else {
     fs::remove_all(dir);
     fs::create_directories(dir);
@@ -152,7 +153,6 @@ RaoRow run_frequency(const coupling::ShipSetup& setup, double omega, const fs::p
       ship_checkpointing(sc, checkpoint_file, sim.floodwater(), resume ? &*resume : nullptr);
   const auto* cfd_model = dynamic_cast<const coupling::CfdFloodwater*>(&sim.floodwater());
   const long ns_steps_at_start = cfd_model ? cfd_model->ns_step_count() : 0;
-  const double t_start = resume ? static_cast<double>(resume->step) * sc.coupling_step : 0.0;
   const auto wall0 = std::chrono::steady_clock::now();
   auto last = wall0;
   std::ostringstream label;
