@@ -427,6 +427,7 @@ std::unique_ptr<FloodwaterModel> make_cfd_floodwater(const ShipSetup& setup,
   c.open_inflow =
       sc.cfd.open_inflow == "static" ? ns::OpenInflow::kStatic : ns::OpenInflow::kTotalPressure;
   c.time_step.courant_limit = sc.cfd.courant;
+  c.time_step.air_courant_limit = sc.cfd.air_courant;
   c.time_step.max_step = std::min(sc.cfd.max_step_s, sc.coupling_step);
   // A Courant-limited NS step below 0.1 ms needs a speed above 1 km/s on these cells: a
   // blow-up, which stops the run with its reason rather than crawling on.

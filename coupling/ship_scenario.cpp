@@ -96,6 +96,10 @@ ShipScenario read_ship_scenario(const std::filesystem::path& file,
       }
       cfd.courant = c->positive_or("courant", cfd.courant);
       if (cfd.courant > 1.0) c->fail("courant", "a Courant limit up to 1");
+      cfd.air_courant = c->number_or("air_courant", cfd.air_courant);
+      if (!(cfd.air_courant >= 0.0 && cfd.air_courant <= 1.0)) {
+        c->fail("air_courant", "a Courant limit in [0, 1] for the cells deep in air (0 = off)");
+      }
       cfd.max_step_s = c->positive_or("max_step_s", cfd.max_step_s);
       cfd.pressure_solver = c->string_or("pressure_solver", cfd.pressure_solver);
       if (cfd.pressure_solver != "cholmod" && cfd.pressure_solver != "cg" &&
@@ -337,7 +341,8 @@ std::string resolved_toml(const ShipScenario& s) {
       o << "opening_cell_m = " << s.cfd.opening_cell_m << "   # cell width at the openings, m\n"
         << "expansion = " << s.cfd.expansion << "   # growth of cells away from them\n";
     }
-    o << "courant = " << s.cfd.courant << "\nmax_step_s = " << s.cfd.max_step_s
+    o << "courant = " << s.cfd.courant << "\nair_courant = " << s.cfd.air_courant
+      << "   # cells deep in air (0: as courant)\nmax_step_s = " << s.cfd.max_step_s
       << "   # largest NS step\npressure_solver = \"" << s.cfd.pressure_solver
       << "\"   # cholmod | cg | cg_mg\n"
       << "sea_extent_m = " << s.cfd.sea_extent_m << "   # the sea box around the damage\n"

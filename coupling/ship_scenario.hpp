@@ -61,6 +61,11 @@ struct ShipScenario {
     double opening_cell_m = 0.0;
     double expansion = 1.2;
     double courant = 0.5;  // cell Courant limit (Eq. 5.15)
+    // Limit of the cells deep in air, advected upwind (ns::TimeStepControl); 0: as courant.
+    // On by default here, where a hold breathing through its damage has the fastest air:
+    // 1.2 times fewer NS steps in the prr1-like case in waves, its roll the same to 2e-4 deg
+    // (docs/validation/cfd-coupling.md).
+    double air_courant = 0.9;
     // Largest NS step, s. The NS step feels the frame's motion at its start (Eq. E.4 at
     // t^n), a lag that acts on the sloshing as a negative roll damping: on the prr1-like
     // intact-with-water decay (1 m cells) NS steps of 0.05 s gave zeta 0.005 and 0.359

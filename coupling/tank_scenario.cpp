@@ -326,6 +326,10 @@ TankScenario read_tank_scenario(const std::filesystem::path& file,
 
   if (const auto n = root.optional_table("numerics")) {
     s.time_step.courant_limit = n->positive_or("courant", s.time_step.courant_limit);
+    s.time_step.air_courant_limit = n->number_or("air_courant", 0.0);
+    if (!(s.time_step.air_courant_limit >= 0.0 && s.time_step.air_courant_limit <= 1.0)) {
+      n->fail("air_courant", "a Courant limit in [0, 1] for the cells deep in air (0 = off)");
+    }
     s.time_step.max_step = n->positive_or("max_step", s.time_step.max_step);
     s.time_step.min_step = n->positive_or("min_step", s.time_step.min_step);
     s.time_step.fixed_step = n->number_or("fixed_step", 0.0);
@@ -848,6 +852,7 @@ std::string resolved_toml(const TankScenario& s) {
   }
   o << "\n[numerics]\n"
     << "courant = " << s.time_step.courant_limit << "\n"
+    << "air_courant = " << s.time_step.air_courant_limit << "\n"
     << "max_step = " << s.time_step.max_step << "\n"
     << "min_step = " << s.time_step.min_step << "\n"
     << "fixed_step = " << s.time_step.fixed_step << "\n"

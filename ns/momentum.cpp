@@ -44,7 +44,8 @@ void MomentumPredictor::predict(const std::array<Eigen::VectorXd, 3>& velocity,
                                 const MixtureProperties& mixture,
                                 const MixtureProperties& new_mixture, const FrameMotion& motion,
                                 const Eigen::Vector3d& frame_origin, double dt,
-                                std::array<Eigen::VectorXd, 3>& predicted) const {
+                                std::array<Eigen::VectorXd, 3>& predicted,
+                                const std::vector<unsigned char>* upwind_cells) const {
   const RectilinearGrid& g = grid_;
   const bool rotating = motion.angular_velocity.squaredNorm() > 0.0 ||
                         motion.angular_acceleration.squaredNorm() > 0.0;
@@ -90,10 +91,16 @@ void MomentumPredictor::predict(const std::array<Eigen::VectorXd, 3>& velocity,
               ia - 2 >= 0 && faces_.kind(a, f - fa) == FaceKind::kInterior ? u[f - 2 * fa] : u_prev;
           const double carrier_up = 0.5 * (u0 + u_next);
           const double carrier_lo = 0.5 * (u_prev + u0);
+          // The face value: van Leer TVD, or the donor's (first-order upwind) in deep air.
+          const bool upwind =
+              upwind_cells != nullptr && ((*upwind_cells)[upper] || (*upwind_cells)[lower]);
+          auto face_value = [upwind](double far, double donor, double acceptor) {
+            return upwind ? donor : tvd_value(far, donor, acceptor);
+          };
           const double value_up =
-              carrier_up >= 0.0 ? tvd_value(u_prev, u0, u_next) : tvd_value(u_next2, u_next, u0);
+              carrier_up >= 0.0 ? face_value(u_prev, u0, u_next) : face_value(u_next2, u_next, u0);
           const double value_lo =
-              carrier_lo >= 0.0 ? tvd_value(u_prev2, u_prev, u0) : tvd_value(u_next, u0, u_prev);
+              carrier_lo >= 0.0 ? face_value(u_prev2, u_prev, u0) : face_value(u_next, u0, u_prev);
           // Mass fluxes carry the density of the cell the control-volume face lies in.
           const double mass_up = mixture.density[upper] * carrier_up * cross_area;
           const double mass_lo = mixture.density[lower] * carrier_lo * cross_area;
@@ -162,7 +169,7 @@ void MomentumPredictor::predict(const std::array<Eigen::VectorXd, 3>& velocity,
               // Outward carrier along dir (positive = leaving the control volume).
               const double outward = dir * carrier;
               const double value =
-                  outward >= 0.0 ? tvd_value(u_behind, u0, u_n) : tvd_value(u_nn, u_n, u0);
+                  outward >= 0.0 ? face_value(u_behind, u0, u_n) : face_value(u_nn, u_n, u0);
               // Mass flux through the edge: upwind face density (n).
               const double rho_edge =
                   outward >= 0.0 || !usable ? rho_face[f] : rho_face[f + dir * fb];

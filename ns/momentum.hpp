@@ -11,6 +11,7 @@
 #include <Eigen/Dense>
 
 #include <array>
+#include <vector>
 
 namespace seaflood::ns {
 
@@ -31,10 +32,13 @@ class MomentumPredictor {
                     const DomainBoundaries& boundaries);
 
   // mixture: the properties at t^n (before alpha was advanced); new_mixture: at t^{n+1}.
+  // upwind_cells (per cell, optional): the faces of a flagged cell take first-order upwind
+  // values, bounded up to Co = 1 (TimeStepControl::air_courant_limit), not the TVD ones.
   void predict(const std::array<Eigen::VectorXd, 3>& velocity, const MixtureProperties& mixture,
                const MixtureProperties& new_mixture, const FrameMotion& motion,
                const Eigen::Vector3d& frame_origin, double dt,
-               std::array<Eigen::VectorXd, 3>& predicted) const;
+               std::array<Eigen::VectorXd, 3>& predicted,
+               const std::vector<unsigned char>* upwind_cells = nullptr) const;
 
  private:
   // Velocity component `b` interpolated to the centre of face f of component a.

@@ -308,6 +308,10 @@ void Solver::take_step(double dt) {
   // 2. Volume fraction, Eq. (5.3), with the divergence-free velocity of the last step
   // (inflow through a hydrostatic side carries the outside water below its level).
   open_values_ = open_boundary_values();
+  // The cells deep in air at t^n, whose momentum is advected upwind (time_step.hpp): no
+  // more than a wisp of water reaches them within this step, which keeps their neighbours
+  // under the ordinary Courant limit.
+  const std::vector<unsigned char> deep_air = deep_air_flags();
   cicsam_.advance(fields_.velocity, dt, fields_.alpha, &open_values_);
   for (int axis = 0; axis < 3; ++axis) passed_water_[axis] += cicsam_.passed_water()[axis];
   if (case_.air.model != AirModel::kIncompressible) clip_compressed_cells();
@@ -316,7 +320,7 @@ void Solver::take_step(double dt) {
   mixture_.update(grid, faces_, case_.fluids, fields_.alpha, &open_values_, level_gravity());
   // 4. Momentum predictor with the external acceleration of Eq. (E.4) at t^n.
   momentum_.predict(fields_.velocity, old_mixture_, mixture_, frame_motion(time_),
-                    case_.frame_origin, dt, predicted_);
+                    case_.frame_origin, dt, predicted_, deep_air.empty() ? nullptr : &deep_air);
   impose_stream(predicted_, time_ + dt, 1.0);  // the stream's faces: u^{n+1} given
   // 5. Projection: p^{n+1} and a divergence-free u^{n+1} (with compressible air, the
   // divergence that the air's compression and the vents' outflow give).
@@ -342,10 +346,16 @@ void Solver::take_step(double dt) {
   }
 }
 
+std::vector<unsigned char> Solver::deep_air_flags() const {
+  if (!(case_.time_step.air_courant_limit > 0.0)) return {};
+  return deep_air_cells(case_.grid, faces_, fields_.alpha);
+}
+
 double Solver::step_limit() const {
-  return std::min(
-      choose_time_step(case_.grid, faces_, fields_.velocity, case_.fluids, case_.time_step),
-      vent_step_limit());
+  const std::vector<unsigned char> deep_air = deep_air_flags();
+  return std::min(choose_time_step(case_.grid, faces_, fields_.velocity, case_.fluids,
+                                   case_.time_step, deep_air.empty() ? nullptr : &deep_air),
+                  vent_step_limit());
 }
 
 void Solver::advance_to(double end_time) {

@@ -106,6 +106,9 @@ class Solver {
   // from the orifice law at the present pressure (a function of the saved state, so a
   // restart takes the same steps).
   double vent_step_limit() const;
+  // The cells deep in air (ns/time_step.hpp) when the case has an air Courant limit; empty
+  // otherwise (every cell at the one limit, TVD momentum everywhere).
+  std::vector<unsigned char> deep_air_flags() const;
   // The step step() takes when nothing caps it: the Courant limit (Eq. 5.15), the vents'.
   double step_limit() const;
   // One step of exactly dt (at most step_limit()).

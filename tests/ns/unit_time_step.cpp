@@ -1,5 +1,5 @@
 // Time-step selection: the cell Courant limit of thesis Eq. (5.15), its bounds, the
-// viscous limit, and the rejection of a non-positive Courant limit.
+// viscous limit, the rejection of a non-positive Courant limit, and the air's own limit.
 #include "ns/face_topology.hpp"
 #include "ns/time_step.hpp"
 
@@ -38,6 +38,70 @@ TEST(TimeStep, ViscousLimitUsesTheLargestKinematicViscosity) {
   const auto grid = RectilinearGrid::uniform({0, 0, 0}, {1, 1, 1}, {100, 1, 100});
   // Air: nu = 1.8e-5 m^2/s; h = 0.01 m, two resolved axes: dt = h^2 / (4 nu).
   EXPECT_NEAR(viscous_step_limit(grid, FluidProperties{}), 1e-4 / (4 * 1.8e-5), 1e-12);
+}
+
+// A column of water 0.3 m deep under air, open at the top and on its right side: the cells
+// deep in air are those two or more rows above the interface's cells, away from the open
+// sides and from a wisp of 2% of water.
+TEST(TimeStep, DeepAirCellsAreThoseWhoseNeighboursHoldNoWater) {
+  const auto grid = RectilinearGrid::uniform({0, 0, 0}, {1, 1, 1}, {10, 1, 10});
+  DomainBoundaries sides;  // walls, then:
+  sides[Side::kZMax] = BoundaryKind::kAtmosphere;
+  sides.set_hydrostatic(Side::kXMax, 0.3);
+  const FaceTopology faces(grid, sides);
+  Eigen::VectorXd alpha = Eigen::VectorXd::Zero(grid.cell_count());
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i < 10; ++i) alpha[grid.cell_index(i, 0, k)] = 1.0;
+  alpha[grid.cell_index(4, 0, 3)] = 0.02;   // a wisp of water above the surface,
+  alpha[grid.cell_index(7, 0, 6)] = 0.005;  // and one of less than 1%, which counts as air
+  const auto deep = deep_air_cells(grid, faces, alpha);
+  for (int k = 0; k < 10; ++k)
+    for (int i = 0; i < 10; ++i) {
+      const bool next_to_water = k <= 3 || (k == 4 && i == 4);
+      const bool open_face = i == 9 || k == 9;
+      EXPECT_EQ(deep[grid.cell_index(i, 0, k)], !next_to_water && !open_face ? 1 : 0)
+          << "cell " << i << ", " << k;
+    }
+}
+
+// Air at 2 m/s over still water: with the air's limit on, the deep-air cells take it and
+// the rest the ordinary one; without it (or without flags) every cell takes the ordinary one.
+TEST(TimeStep, TheAirLimitAppliesToTheDeepAirCellsOnly) {
+  const auto grid = RectilinearGrid::uniform({0, 0, 0}, {1, 1, 1}, {10, 1, 10});
+  DomainBoundaries sides;
+  sides[Side::kXMin] = sides[Side::kXMax] = BoundaryKind::kAtmosphere;
+  const FaceTopology faces(grid, sides);
+  Eigen::VectorXd alpha = Eigen::VectorXd::Zero(grid.cell_count());
+  for (int i = 0; i < 10; ++i) alpha[grid.cell_index(i, 0, 0)] = 1.0;
+  std::array<Eigen::VectorXd, 3> velocity{Eigen::VectorXd::Zero(grid.face_count(0)),
+                                          Eigen::VectorXd::Zero(grid.face_count(1)),
+                                          Eigen::VectorXd::Zero(grid.face_count(2))};
+  for (int k = 0; k < 10; ++k)
+    for (int i = 0; i <= 10; ++i)
+      velocity[0][grid.face_index(0, i, 0, k)] = k >= 3 ? 2.0 : k >= 1 ? 1.0 : 0.5;
+  const auto deep = deep_air_cells(grid, faces, alpha);
+  const CourantRates rates = courant_rates(grid, faces, velocity, deep);
+  EXPECT_NEAR(rates.deep_air, 20.0, 1e-12);  // 2 m/s over 0.1 m
+  EXPECT_NEAR(rates.other, 20.0, 1e-12);     // the cells beside the open sides
+  // Rows 2 and up of the inner columns are deep air; the columns at the open sides are
+  // not, so slow their air to 1 m/s to see the split.
+  for (int k = 3; k < 10; ++k)
+    for (int i : {0, 1, 9, 10}) velocity[0][grid.face_index(0, i, 0, k)] = 1.0;
+  const CourantRates split = courant_rates(grid, faces, velocity, deep);
+  EXPECT_NEAR(split.deep_air, 20.0, 1e-12);
+  EXPECT_NEAR(split.other, 10.0, 1e-12);
+  TimeStepControl control;
+  control.courant_limit = 0.5;
+  control.max_step = 1.0;
+  EXPECT_NEAR(choose_time_step(grid, faces, velocity, FluidProperties{}, control, &deep), 0.025,
+              1e-15);  // 0.5 / 20: the air limit is off
+  control.air_courant_limit = 0.9;
+  EXPECT_NEAR(choose_time_step(grid, faces, velocity, FluidProperties{}, control, &deep), 0.045,
+              1e-15);  // min(0.5 / 10, 0.9 / 20)
+  EXPECT_NEAR(choose_time_step(grid, faces, velocity, FluidProperties{}, control), 0.025, 1e-15);
+  control.air_courant_limit = 1.5;
+  EXPECT_THROW(choose_time_step(grid, faces, velocity, FluidProperties{}, control, &deep),
+               std::invalid_argument);
 }
 
 }  // namespace
