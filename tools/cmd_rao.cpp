@@ -251,6 +251,12 @@ int cmd_rao(const std::vector<std::string>& argv) {
       throw core::InputError(case_file.string(), 0, "database.omegas", m.str());
     }
   }
+  // A free yaw that the Munk moment makes unstable at speed would fail every frequency
+  // alike: refused once, by key, before anything is written (ShipMotion's check; the
+  // frequency does not enter it).
+  if (scenario.speed != 0.0) {
+    make_simulation(setup, coupling::case_wave(scenario, setup.hull.gravity, omegas.front()));
+  }
   if (ranks.rank() == 0) {
     fs::create_directories(out);
     core::write_text_atomically(out / "resolved.toml", coupling::resolved_toml(scenario));

@@ -30,7 +30,6 @@ namespace seaflood::cli {
 
 namespace fs = std::filesystem;
 
-// The wave and the run set up from a case, with the case's errors as InputErrors.
 std::unique_ptr<coupling::ShipSimulation> make_simulation(const coupling::ShipSetup& setup,
                                                           const seakeeping::IncidentWave& wave) {
   try {

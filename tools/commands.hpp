@@ -3,8 +3,17 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
+
+namespace seaflood::coupling {
+struct ShipSetup;
+class ShipSimulation;
+}  // namespace seaflood::coupling
+namespace seaflood::seakeeping {
+struct IncidentWave;
+}  // namespace seaflood::seakeeping
 
 namespace seaflood::cli {
 
@@ -29,5 +38,10 @@ int cmd_compare(const std::vector<std::string>& args);
 // `seaflood run` of a kind = "ship" case (tools/cmd_run_ship.cpp).
 int run_ship(const std::filesystem::path& case_file, const std::filesystem::path& out,
              const std::vector<std::string>& sets, bool restart);
+
+// A ship case's simulation in `wave` (tools/cmd_run_ship.cpp), the case's faults (a Munk-
+// unstable free yaw, a wave the database cannot serve) thrown as core::InputErrors by key.
+std::unique_ptr<coupling::ShipSimulation> make_simulation(const coupling::ShipSetup& setup,
+                                                          const seakeeping::IncidentWave& wave);
 
 }  // namespace seaflood::cli

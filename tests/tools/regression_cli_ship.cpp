@@ -108,6 +108,15 @@ TEST(CliShip, BadShipCasesNameTheKeyAndWriteNothing) {
     EXPECT_NE(r.output.find(c.key), std::string::npos) << c.key << "\n" << r.output;
     EXPECT_FALSE(fs::exists(d / "motions.csv")) << c.args;
   }
+  // The sweep refuses the unstable yaw once, up front, and writes nothing (not a failed
+  // folder per frequency).
+  const auto sweep = fresh("seaflood-cli-ship-bad-rao");
+  const auto r =
+      run("rao " + rao + " --set motion.speed_m_s=5.0 --omegas 0.4,0.5 --out " + sweep.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("motion.station_keeping_period_s"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(sweep / "rao.csv"));
+  EXPECT_FALSE(fs::exists(sweep / "resolved.toml"));
   EXPECT_EQ(run("rao --help").status, 0);
   EXPECT_EQ(run("decay --help").status, 0);
 }
