@@ -117,6 +117,7 @@ TEST(TankScenario, BadInputNamesFileLineKey) {
   probe.replace(probe.find("x = 0.3"), 7, "x = 1.3");
   expect_error(probe, 14, "monitor.x");
   expect_error(base + "[numerics]\ncourant = 0.0\n", 16, "numerics.courant");
+  expect_error(base + "[numerics]\nair_courant = 1.5\n", 16, "numerics.air_courant");
   expect_error(base + "[numerics]\npressure_solver = \"gauss\"\n", 16, "numerics.pressure_solver");
   expect_error(base + "[boundaries]\nz_max = \"open\"\n", 16, "boundaries.z_max");
   std::string order = base;

@@ -101,6 +101,8 @@ TEST(CliShip, BadShipCasesNameTheKeyAndWriteNothing) {
       {rao + " --set motion.speed_m_s=5.0", "motion.station_keeping_period_s"},
       {kScen + "prr1-like-damaged-decay-cfd.toml --set 'floodwater.cfd.air=\"steam\"'",
        "floodwater.cfd.air"},
+      {kScen + "prr1-like-damaged-decay-cfd.toml --set floodwater.cfd.air_courant=1.5",
+       "floodwater.cfd.air_courant"},
   };
   for (const auto& c : cases) {
     const auto r = run("run " + c.args + " --out " + d.string());
