@@ -9,6 +9,7 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <numbers>
@@ -53,6 +54,8 @@ const char* kUsage =
     "wave elevation at the origin) after each frequency, and DIR/rao.png at the end.\n"
     "A stopped sweep resumes with the same command: finished frequencies are kept, and a CFD\n"
     "frequency continues from its folder's checkpoint.bin (every time.checkpoint_every s).\n"
+    "Rerun with a later time.end (--set time.end=T), a finished frequency is continued to T\n"
+    "from the checkpoint at its end (CFD) or run again (the other models: seconds).\n"
     "A frequency that runs long (a CFD one: hours) reports a progress line every S s of wall\n"
     "time (--progress, default 60; 0: every output sample): simulated time of time.end, roll,\n"
     "wall time, ETA, and for CFD the mean NS step.\n"
@@ -69,6 +72,7 @@ struct RaoRow {
   double roll_phase = 0, heave_phase = 0, sway_phase = 0, pitch_phase = 0;
   bool steady = false;
   int periods = 0;
+  double end = std::numeric_limits<double>::infinity();  // s, the record's last time
 };
 
 std::string folder_name(double omega) {
@@ -86,7 +90,8 @@ std::string result_toml(const RaoRow& r) {
     << "\nmean_roll_deg = " << r.mean_roll << "\nroll_phase_deg = " << r.roll_phase
     << "\nheave_phase_deg = " << r.heave_phase << "\nsway_phase_deg = " << r.sway_phase
     << "\npitch_phase_deg = " << r.pitch_phase << "\nsteady = " << (r.steady ? "true" : "false")
-    << "\nperiods_used = " << r.periods << "\n";
+    << "\nperiods_used = " << r.periods << "\nend_s = " << r.end
+    << "   # the record's end: a sweep rerun with a later time.end continues it\n";
   return o.str();
 }
 
@@ -106,6 +111,8 @@ RaoRow read_result(const fs::path& file) {
   r.pitch_phase = t.number("pitch_phase_deg");
   r.steady = t.boolean_or("steady", false);
   r.periods = static_cast<int>(t.integer("periods_used"));
+  // (A result written before end_s was recorded counts as finished at any time.end.)
+  r.end = t.number_or("end_s", std::numeric_limits<double>::infinity());
   return r;
 }
 
@@ -201,6 +208,7 @@ RaoRow run_frequency(const coupling::ShipSetup& setup, double omega, const fs::p
   r.mean_roll = roll.mean * kDeg;
   r.steady = roll.steady;
   r.periods = roll.periods_used;
+  r.end = t.empty() ? 0.0 : t.back();
   core::write_text_atomically(dir / "result.toml", result_toml(r));
   return r;
 }
@@ -264,12 +272,15 @@ int cmd_rao(const std::vector<std::string>& argv) {
   ranks.barrier();
 
   // The finished frequencies (result.toml) are kept; every rank reads the same list before
-  // any of them writes a new one.
+  // any of them writes a new one. One whose record ends before this time.end is not
+  // finished: run_frequency continues it from its checkpoint (CFD) or runs it again.
   auto finished = [&] {
     std::map<double, RaoRow> done;
     for (double w : omegas) {
       const fs::path result = out / folder_name(w) / "result.toml";
-      if (fs::exists(result)) done[w] = read_result(result);
+      if (!fs::exists(result)) continue;
+      const RaoRow r = read_result(result);
+      if (r.end >= scenario.end_time - 1e-6) done[w] = r;
     }
     return done;
   };

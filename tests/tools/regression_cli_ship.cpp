@@ -389,16 +389,33 @@ TEST(CliShip, RaoSweepOverMpiRanksEqualsTheThreadedSweep) {
 }
 
 // A CFD frequency of a sweep that stopped after a checkpoint continues from it when the
-// sweep is resumed, to the result of an unbroken sweep (motions and fit, bit for bit).
+// sweep is resumed, to the result of an unbroken sweep (motions and fit, bit for bit); so
+// does a finished one when the sweep is rerun with a later time.end.
 TEST(CliShip, RaoSweepContinuesAStoppedCfdFrequencyFromItsCheckpoint) {
   const auto a = fresh("seaflood-cli-rao-cfd-a"), b = fresh("seaflood-cli-rao-cfd-b");
+  const auto c = fresh("seaflood-cli-rao-cfd-c");
   const std::string sweep = "rao " + kScen + "prr1-like-intact-with-water-rao-cfd.toml" + kSmallDb +
                             " --set floodwater.cfd.cell_m=1.5" +
                             " --set floodwater.cfd.max_step_s=0.05 --set waves.ramp_s=5" +
                             " --set time.checkpoint_every=4 --omegas 1.0 --threads 1";
   ASSERT_EQ(run(sweep + " --set time.end=12 --out " + a.string()).status, 0);
   ASSERT_EQ(run(sweep + " --set time.end=8 --out " + b.string()).status, 0);
-  // As if stopped after the checkpoint at 8 s.
+  EXPECT_NE(slurp(b / "omega_1.0000" / "result.toml").find("end_s = 8"), std::string::npos);
+  // c: finished at 8 s, extended to 12 s. The same end again is done already.
+  fs::copy(b, c, fs::copy_options::recursive);
+  auto same = run(sweep + " --set time.end=8 --out " + c.string());
+  ASSERT_EQ(same.status, 0) << same.output;
+  EXPECT_NE(same.output.find("resuming: 1 frequencies already done"), std::string::npos)
+      << same.output;
+  const auto extended = run(sweep + " --set time.end=12 --out " + c.string());
+  ASSERT_EQ(extended.status, 0) << extended.output;
+  EXPECT_NE(extended.output.find("continuing from its checkpoint at t = 8 s"), std::string::npos)
+      << extended.output;
+  for (const char* f : {"motions.csv", "flooding.csv", "result.toml"}) {
+    EXPECT_EQ(slurp(a / "omega_1.0000" / f), slurp(c / "omega_1.0000" / f)) << f;
+  }
+  EXPECT_EQ(slurp(a / "rao.csv"), slurp(c / "rao.csv"));
+  // b: as if stopped after the checkpoint at 8 s.
   fs::remove(b / "omega_1.0000" / "result.toml");
   fs::remove(b / "rao.csv");
   // (--progress 0: a progress line after every output sample, which changes no file.)
