@@ -72,7 +72,7 @@ struct RaoRow {
   double roll_phase = 0, heave_phase = 0, sway_phase = 0, pitch_phase = 0;
   bool steady = false;
   int periods = 0;
-  double end = std::numeric_limits<double>::infinity();  // s, the record's last time
+  double end = std::numeric_limits<double>::infinity();  // s, the time.end the run reached
 };
 
 std::string folder_name(double omega) {
@@ -208,7 +208,7 @@ RaoRow run_frequency(const coupling::ShipSetup& setup, double omega, const fs::p
   r.mean_roll = roll.mean * kDeg;
   r.steady = roll.steady;
   r.periods = roll.periods_used;
-  r.end = t.empty() ? 0.0 : t.back();
+  r.end = sc.end_time;  // (the run reached it; the last sample may lie up to output_every before)
   core::write_text_atomically(dir / "result.toml", result_toml(r));
   return r;
 }
