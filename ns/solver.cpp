@@ -300,25 +300,26 @@ FrameMotion Solver::frame_motion(double time) const {
   return still;
 }
 
-void Solver::step(double max_step) { take_step(std::min(max_step, step_limit())); }
+void Solver::step(double max_step) {
+  const std::vector<unsigned char> deep_air = deep_air_flags();
+  take_step(std::min(max_step, step_limit(deep_air)), deep_air);
+}
 
-void Solver::take_step(double dt) {
+void Solver::take_step(double dt, const std::vector<unsigned char>& deep_air) {
   const RectilinearGrid& grid = case_.grid;
   // 1. The time step dt: from the cell Courant limit, Eq. (5.15) (step_limit), or less.
   // 2. Volume fraction, Eq. (5.3), with the divergence-free velocity of the last step
   // (inflow through a hydrostatic side carries the outside water below its level).
   open_values_ = open_boundary_values();
-  // The cells deep in air at t^n, whose momentum is advected upwind (time_step.hpp): no
-  // more than a wisp of water reaches them within this step, which keeps their neighbours
-  // under the ordinary Courant limit.
-  const std::vector<unsigned char> deep_air = deep_air_flags();
   cicsam_.advance(fields_.velocity, dt, fields_.alpha, &open_values_);
   for (int axis = 0; axis < 3; ++axis) passed_water_[axis] += cicsam_.passed_water()[axis];
   if (case_.air.model != AirModel::kIncompressible) clip_compressed_cells();
   // 3. Mixture density and viscosity (those of t^n kept for the momentum's mass balance).
   std::swap(old_mixture_, mixture_);
   mixture_.update(grid, faces_, case_.fluids, fields_.alpha, &open_values_, level_gravity());
-  // 4. Momentum predictor with the external acceleration of Eq. (E.4) at t^n.
+  // 4. Momentum predictor with the external acceleration of Eq. (E.4) at t^n; the cells
+  // deep in air at t^n advected upwind (time_step.hpp): no more than a wisp of water
+  // reaches them within this step, which keeps their neighbours under the ordinary limit.
   momentum_.predict(fields_.velocity, old_mixture_, mixture_, frame_motion(time_),
                     case_.frame_origin, dt, predicted_, deep_air.empty() ? nullptr : &deep_air);
   impose_stream(predicted_, time_ + dt, 1.0);  // the stream's faces: u^{n+1} given
@@ -351,8 +352,7 @@ std::vector<unsigned char> Solver::deep_air_flags() const {
   return deep_air_cells(case_.grid, faces_, fields_.alpha);
 }
 
-double Solver::step_limit() const {
-  const std::vector<unsigned char> deep_air = deep_air_flags();
+double Solver::step_limit(const std::vector<unsigned char>& deep_air) const {
   return std::min(choose_time_step(case_.grid, faces_, fields_.velocity, case_.fluids,
                                    case_.time_step, deep_air.empty() ? nullptr : &deep_air),
                   vent_step_limit());
@@ -361,14 +361,15 @@ double Solver::step_limit() const {
 void Solver::advance_to(double end_time) {
   // A step shorter than 1e-12 s is not worth taking (round-off of the time sum).
   while (time_ < end_time - 1e-12) {
-    const double left = end_time - time_, limit = step_limit();
+    const std::vector<unsigned char> deep_air = deep_air_flags();
+    const double left = end_time - time_, limit = step_limit(deep_air);
     // What is left within round-off of one step is one step: the time's sum is not exact,
     // and 0.05 s in steps of at most 0.01 s left 0.0100000000000002 after four, which as
     // "more than one step" became two of 0.005 s (six steps where five do).
     if (left <= limit * (1.0 + 1e-9)) {
-      take_step(left);
+      take_step(left, deep_air);
     } else {
-      take_step(left < 2.0 * limit ? 0.5 * left : limit);
+      take_step(left < 2.0 * limit ? 0.5 * left : limit, deep_air);
     }
   }
 }

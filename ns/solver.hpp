@@ -110,9 +110,10 @@ class Solver {
   // otherwise (every cell at the one limit, TVD momentum everywhere).
   std::vector<unsigned char> deep_air_flags() const;
   // The step step() takes when nothing caps it: the Courant limit (Eq. 5.15), the vents'.
-  double step_limit() const;
-  // One step of exactly dt (at most step_limit()).
-  void take_step(double dt);
+  // deep_air: deep_air_flags() of the present state (one pass a step serves both calls).
+  double step_limit(const std::vector<unsigned char>& deep_air) const;
+  // One step of exactly dt (at most step_limit()), deep_air as for step_limit.
+  void take_step(double dt, const std::vector<unsigned char>& deep_air);
   void clip_compressed_cells();
 
   NsCase case_;
