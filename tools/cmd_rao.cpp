@@ -91,7 +91,7 @@ std::string result_toml(const RaoRow& r) {
     << "\nheave_phase_deg = " << r.heave_phase << "\nsway_phase_deg = " << r.sway_phase
     << "\npitch_phase_deg = " << r.pitch_phase << "\nsteady = " << (r.steady ? "true" : "false")
     << "\nperiods_used = " << r.periods << "\nend_s = " << r.end
-    << "   # the record's end: a sweep rerun with a later time.end continues it\n";
+    << "   # s, the time.end its run reached: a rerun with a later one continues it\n";
   return o.str();
 }
 
