@@ -51,7 +51,10 @@ const char* kUsage =
     "for at least 3 periods (the `steady` column says whether that held; lengthen time.end if\n"
     "not). Writes DIR/rao.csv (omega rad/s, roll_deg_per_m, heave_m_per_m, sway_m_per_m,\n"
     "pitch_deg_per_m per metre of wave AMPLITUDE, mean_roll_deg, phases in deg relative to the\n"
-    "wave elevation at the origin) after each frequency, and DIR/rao.png at the end.\n"
+    "wave elevation at the origin, steady, periods_used, and roll_low_deg_per_m and\n"
+    "roll_high_deg_per_m: the least and greatest one-period roll fit over the last 10 periods,\n"
+    "the band an unsteady response strays over) after each frequency, and DIR/rao.png at the\n"
+    "end (the band drawn as a bar at each point).\n"
     "A stopped sweep resumes with the same command: finished frequencies are kept, and a CFD\n"
     "frequency continues from its folder's checkpoint.bin (every time.checkpoint_every s).\n"
     "Rerun with a later time.end (--set time.end=T), a finished frequency is continued to T\n"
@@ -65,6 +68,7 @@ const char* kUsage =
     "  own N threads, and rank 0 gathers rao.csv and the plot at the end.\n";
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr int kSpreadPeriods = 10;  // the periods that roll_low and roll_high look over
 
 struct RaoRow {
   double omega = 0.0;
@@ -72,6 +76,10 @@ struct RaoRow {
   double roll_phase = 0, heave_phase = 0, sway_phase = 0, pitch_phase = 0;
   bool steady = false;
   int periods = 0;
+  // The least and greatest roll amplitude (deg/m) of the one-period fits over the record's
+  // last kSpreadPeriods periods: how far an unsteady (beating) response strays from the fit.
+  double roll_low = std::numeric_limits<double>::quiet_NaN();
+  double roll_high = std::numeric_limits<double>::quiet_NaN();
   double end = std::numeric_limits<double>::infinity();  // s, the time.end the run reached
 };
 
@@ -90,7 +98,10 @@ std::string result_toml(const RaoRow& r) {
     << "\nmean_roll_deg = " << r.mean_roll << "\nroll_phase_deg = " << r.roll_phase
     << "\nheave_phase_deg = " << r.heave_phase << "\nsway_phase_deg = " << r.sway_phase
     << "\npitch_phase_deg = " << r.pitch_phase << "\nsteady = " << (r.steady ? "true" : "false")
-    << "\nperiods_used = " << r.periods << "\nend_s = " << r.end
+    << "\nperiods_used = " << r.periods << "\nroll_low_deg_per_m = " << r.roll_low
+    << "\nroll_high_deg_per_m = " << r.roll_high
+    << "   # least and greatest one-period fit over the last " << kSpreadPeriods << " periods"
+    << "\nend_s = " << r.end
     << "   # s, the time.end its run reached: a rerun with a later one continues it\n";
   return o.str();
 }
@@ -111,6 +122,9 @@ RaoRow read_result(const fs::path& file) {
   r.pitch_phase = t.number("pitch_phase_deg");
   r.steady = t.boolean_or("steady", false);
   r.periods = static_cast<int>(t.integer("periods_used"));
+  // (Results written before the spread was recorded have none: nan.)
+  r.roll_low = t.number_or("roll_low_deg_per_m", std::numeric_limits<double>::quiet_NaN());
+  r.roll_high = t.number_or("roll_high_deg_per_m", std::numeric_limits<double>::quiet_NaN());
   // (A result written before end_s was recorded counts as finished at any time.end.)
   r.end = t.number_or("end_s", std::numeric_limits<double>::infinity());
   return r;
@@ -120,11 +134,13 @@ void write_rao_csv(const fs::path& file, const std::map<double, RaoRow>& rows) {
   std::ostringstream o;
   o << std::setprecision(8)
     << "omega,roll_deg_per_m,heave_m_per_m,sway_m_per_m,pitch_deg_per_m,mean_roll_deg,"
-       "roll_phase_deg,heave_phase_deg,sway_phase_deg,pitch_phase_deg,steady,periods_used\n";
+       "roll_phase_deg,heave_phase_deg,sway_phase_deg,pitch_phase_deg,steady,periods_used,"
+       "roll_low_deg_per_m,roll_high_deg_per_m\n";
   for (const auto& [w, r] : rows) {
     o << r.omega << "," << r.roll << "," << r.heave << "," << r.sway << "," << r.pitch << ","
       << r.mean_roll << "," << r.roll_phase << "," << r.heave_phase << "," << r.sway_phase << ","
-      << r.pitch_phase << "," << (r.steady ? 1 : 0) << "," << r.periods << "\n";
+      << r.pitch_phase << "," << (r.steady ? 1 : 0) << "," << r.periods << "," << r.roll_low << ","
+      << r.roll_high << "\n";
   }
   core::write_text_atomically(file, o.str());
 }
@@ -208,6 +224,11 @@ RaoRow run_frequency(const coupling::ShipSetup& setup, double omega, const fs::p
   r.mean_roll = roll.mean * kDeg;
   r.steady = roll.steady;
   r.periods = roll.periods_used;
+  const auto& windows = roll.window_amplitudes;  // [0] is the last period
+  const auto spread_end =
+      windows.begin() + std::min<std::ptrdiff_t>(kSpreadPeriods, std::ssize(windows));
+  r.roll_low = *std::min_element(windows.begin(), spread_end) * kDeg / zeta;
+  r.roll_high = *std::max_element(windows.begin(), spread_end) * kDeg / zeta;
   r.end = sc.end_time;  // (the run reached it; the last sample may lie up to output_every before)
   core::write_text_atomically(dir / "result.toml", result_toml(r));
   return r;

@@ -22,10 +22,15 @@ def read(path, dof):
         rows = list(csv.DictReader(row for row in f if not row.startswith("#")))
     if not rows:
         sys.exit(f"plot_rao: {path}: no data rows")
-    column = next((c for c in rows[0] if c.startswith(dof + "_") and c.endswith("_per_m")), None)
+    column = next((c for c in rows[0] if c.startswith(dof + "_") and c.endswith("_per_m")
+                   and not c.startswith((dof + "_low_", dof + "_high_"))), None)
     if column is None or "omega" not in rows[0]:
         sys.exit(f"plot_rao: {path}: no 'omega' and '{dof}_*_per_m' columns")
-    return [float(r["omega"]) for r in rows], [float(r[column]) for r in rows]
+    w = [float(r["omega"]) for r in rows]
+    band = None  # seaflood rao's one-period band of roll (roll_low/high_deg_per_m), if any
+    if dof == "roll" and "roll_low_deg_per_m" in rows[0] and "roll_high_deg_per_m" in rows[0]:
+        band = [float(r["roll_low_deg_per_m"]) for r in rows], [float(r["roll_high_deg_per_m"]) for r in rows]
+    return w, [float(r[column]) for r in rows], band
 
 
 def main():
@@ -41,9 +46,14 @@ def main():
         sys.exit("plot_rao: give one --label per CSV file")
     fig, ax = plt.subplots(figsize=(7, 4.5), dpi=120)
     for path, label in zip(a.csv, labels):
-        w, r = read(path, a.dof)
+        w, r, band = read(path, a.dof)
         # (a sweep of a few frequencies, e.g. a CFD one, shows its points)
-        ax.plot(w, r, marker="o", markersize=2.5 if len(w) > 8 else 6, label=label)
+        line, = ax.plot(w, r, marker="o", markersize=2.5 if len(w) > 8 else 6, label=label)
+        if band is not None:
+            # The range of the one-period fits over the last periods: a bar where the
+            # response has not settled (nan, from results older than the band, draws none).
+            low, high = band
+            ax.vlines(w, low, high, colors=line.get_color(), linewidth=1.0, alpha=0.6)
     ax.set_xlabel("wave frequency $\\omega$ (rad/s)")
     ax.set_ylabel(f"{a.dof} RAO ({UNITS[a.dof]} of wave amplitude)")
     ax.set_title(a.title)

@@ -354,6 +354,29 @@ TEST(CliShip, RaoSweepResumesWithoutRecomputingFinishedFrequencies) {
   int rows = 0;
   for (std::string l; std::getline(csv, l);) ++rows;
   EXPECT_EQ(rows, 3);  // header and two frequencies
+  // The band of one-period roll fits over the last 10 periods brackets the 0.7 rad/s fit
+  // (its record holds 13 periods; the last 10 begin inside the 60 s ramp, a wide band).
+  const auto table = seaflood::test::read_csv_table(d / "rao.csv");
+  ASSERT_EQ(table.rows.size(), 2u);
+  const double low = table.at(1, "roll_low_deg_per_m"), high = table.at(1, "roll_high_deg_per_m");
+  EXPECT_GT(low, 0.0);
+  EXPECT_LE(low, table.at(1, "roll_deg_per_m"));
+  EXPECT_GE(high, table.at(1, "roll_deg_per_m"));
+  // A result written before the band was recorded (no roll_low/high keys) still resumes:
+  // its row gives nan there.
+  {
+    std::istringstream in(row05);
+    std::string older;
+    for (std::string l; std::getline(in, l);) {
+      if (l.rfind("roll_low", 0) != 0 && l.rfind("roll_high", 0) != 0) older += l + "\n";
+    }
+    std::ofstream(d / "omega_0.5000" / "result.toml") << older;
+  }
+  r = run(sweep);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("resuming: 2 frequencies already done"), std::string::npos) << r.output;
+  EXPECT_TRUE(
+      std::isnan(seaflood::test::read_csv_table(d / "rao.csv").at(0, "roll_low_deg_per_m")));
   // Two sweeps side by side: the table and the RAO plot (python3 and matplotlib are
   // installed by tools/install-deps).
   const auto cmp = fresh("seaflood-cli-ship-rao-compare");
