@@ -99,7 +99,7 @@ Solver::Solver(NsCase ns_case)
     const int cell = case_.grid.cell_containing(vent.at);
     if (cell < 0) throw std::invalid_argument(what + "lies outside the grid");
     if (case_.grid.is_solid(cell)) throw std::invalid_argument(what + "lies in a solid cell");
-    vent_cells_.push_back(cell);
+    vent_patches_.push_back(vent_patch(case_.grid, faces_, vent.at, vent.area));
   }
   fields_.alpha =
       initial_volume_fraction(case_.grid, case_.initial_water, case_.initial_subsamples);
@@ -121,40 +121,54 @@ const AirTerms* Solver::air_terms() {
   // Outside a vent, the atmosphere's own column: p = 0 at the datum z_max, rho_air g more
   // per metre down (hydrostatic_side.hpp), so that a vent at rest passes nothing.
   const Eigen::Vector3d gravity = frame_motion(time_).gravity;
-  air_terms_.vents.resize(air.vents.size());
+  air_terms_.vents.clear();
   for (size_t v = 0; v < air.vents.size(); ++v) {
-    AirTerms::VentCell& cell = air_terms_.vents[v];
-    cell.cell = vent_cells_[v];
-    cell.area = air.vents[v].area;
-    cell.discharge_coefficient = air.vents[v].discharge_coefficient;
-    cell.outside_pressure =
-        atmosphere_pressure(case_.grid, case_.fluids, gravity, case_.grid.cell_centre(cell.cell));
+    const VentPatch& patch = vent_patches_[v];
+    for (size_t n = 0; n < patch.cells.size(); ++n) {
+      AirTerms::VentCell cell;
+      cell.cell = patch.cells[n];
+      cell.area = patch.areas[n];
+      cell.discharge_coefficient = air.vents[v].discharge_coefficient;
+      cell.outside_pressure =
+          atmosphere_pressure(case_.grid, case_.fluids, gravity, case_.grid.cell_centre(cell.cell));
+      air_terms_.vents.push_back(cell);
+    }
   }
   return &air_terms_;
 }
 
 std::vector<double> Solver::vent_flows() const {
+  // The projection gives one flow per patch cell, in air_terms()'s order.
   const auto& flows = projection_.vent_flows();
-  if (flows.size() == vent_cells_.size()) return flows;
-  return std::vector<double>(vent_cells_.size(), 0.0);
+  std::vector<double> sums(vent_patches_.size(), 0.0);
+  std::size_t n = 0;
+  for (const auto& patch : vent_patches_) n += patch.cells.size();
+  if (flows.size() != n) return sums;  // no step yet
+  n = 0;
+  for (size_t v = 0; v < vent_patches_.size(); ++v) {
+    for (size_t c = 0; c < vent_patches_[v].cells.size(); ++c) sums[v] += flows[n++];
+  }
+  return sums;
 }
 
 double Solver::vent_step_limit() const {
   double limit = std::numeric_limits<double>::infinity();
-  if (vent_cells_.empty()) return limit;
+  if (vent_patches_.empty()) return limit;
   const Eigen::Vector3d gravity = frame_motion(time_).gravity;
-  for (size_t v = 0; v < vent_cells_.size(); ++v) {
-    const int c = vent_cells_[v];
-    const auto [i, j, k] = case_.grid.cell_ijk(c);
-    const double outside =
-        atmosphere_pressure(case_.grid, case_.fluids, gravity, case_.grid.cell_centre(c));
-    const Vent& vent = case_.air.vents[v];
-    const double flow =
-        vent.discharge_coefficient * vent.area *
-        std::sqrt(2.0 * std::abs(fields_.pressure[c] - outside) / case_.fluids.air_density);
-    if (flow > 0.0) {
-      limit =
-          std::min(limit, case_.time_step.courant_limit * case_.grid.cell_volume(i, j, k) / flow);
+  for (size_t v = 0; v < vent_patches_.size(); ++v) {
+    const VentPatch& patch = vent_patches_[v];
+    for (size_t n = 0; n < patch.cells.size(); ++n) {
+      const int c = patch.cells[n];
+      const auto [i, j, k] = case_.grid.cell_ijk(c);
+      const double outside =
+          atmosphere_pressure(case_.grid, case_.fluids, gravity, case_.grid.cell_centre(c));
+      const double flow =
+          case_.air.vents[v].discharge_coefficient * patch.areas[n] *
+          std::sqrt(2.0 * std::abs(fields_.pressure[c] - outside) / case_.fluids.air_density);
+      if (flow > 0.0) {
+        limit =
+            std::min(limit, case_.time_step.courant_limit * case_.grid.cell_volume(i, j, k) / flow);
+      }
     }
   }
   return limit;

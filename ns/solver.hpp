@@ -12,6 +12,7 @@
 #include "ns/momentum.hpp"
 #include "ns/ns_case.hpp"
 #include "ns/projection.hpp"
+#include "ns/vent_patch.hpp"
 
 #include <array>
 #include <functional>
@@ -77,8 +78,8 @@ class Solver {
   // The outflow of each of the case's vents in the last step (m^3/s, in NsCase::air.vents'
   // order; negative: air drawn in); zeros before the first step.
   std::vector<double> vent_flows() const;
-  // The fluid cell of each vent (cell index).
-  const std::vector<int>& vent_cells() const { return vent_cells_; }
+  // The cells each vent draws from (ns/vent_patch.hpp), in NsCase::air.vents' order.
+  const std::vector<VentPatch>& vent_patches() const { return vent_patches_; }
   // With compressible air: the water volume that clipping alpha to [0, 1] has removed so
   // far (m^3; negative: added), the one departure from the flux form's exact balance.
   double clipped_water_volume() const { return clipped_water_; }
@@ -102,7 +103,7 @@ class Solver {
   void impose_stream(std::array<Eigen::VectorXd, 3>& velocity, double t, double factor) const;
   // The air terms of the projection at time() (nullptr: incompressible air, no vents).
   const AirTerms* air_terms();
-  // Largest step that keeps each vent's outflow within the Courant limit of its cell,
+  // Largest step that keeps each vent's outflow within the Courant limit of its cells,
   // from the orifice law at the present pressure (a function of the saved state, so a
   // restart takes the same steps).
   double vent_step_limit() const;
@@ -127,7 +128,7 @@ class Solver {
   std::array<Eigen::VectorXd, 3> predicted_;
   std::array<Eigen::VectorXd, 3> passed_water_;
   AirTerms air_terms_;
-  std::vector<int> vent_cells_;
+  std::vector<VentPatch> vent_patches_;
   std::vector<std::pair<int, int>> stream_faces_;  // (axis, face) of the stream sides
   double clipped_water_ = 0.0;
   double time_ = 0.0;
