@@ -436,6 +436,7 @@ std::unique_ptr<FloodwaterModel> make_cfd_floodwater(const ShipSetup& setup,
                       : sc.cfd.pressure_solver == "cg"
                           ? ns::PressureSolverKind::kConjugateGradient
                           : ns::PressureSolverKind::kMultigridConjugateGradient;
+  c.pressure_tolerance = sc.cfd.pressure_tolerance;
   return std::make_unique<CfdFloodwater>(cs, volumes, c);
 }
 

@@ -106,6 +106,10 @@ ShipScenario read_ship_scenario(const std::filesystem::path& file,
           cfd.pressure_solver != "cg_mg") {
         c->fail("pressure_solver", "unknown '" + cfd.pressure_solver + "' (cholmod | cg | cg_mg)");
       }
+      cfd.pressure_tolerance = c->positive_or("pressure_tolerance", cfd.pressure_tolerance);
+      if (!(cfd.pressure_tolerance >= 1e-14 && cfd.pressure_tolerance <= 1e-3)) {
+        c->fail("pressure_tolerance", "a relative residual from 1e-14 to 1e-3");
+      }
       if (c->has("compartments")) cfd.compartments = c->strings("compartments");
       cfd.sea_extent_m = c->positive_or("sea_extent_m", cfd.sea_extent_m);
       cfd.face_weight = c->string_or("face_weight", cfd.face_weight);
@@ -344,7 +348,8 @@ std::string resolved_toml(const ShipScenario& s) {
     o << "courant = " << s.cfd.courant << "\nair_courant = " << s.cfd.air_courant
       << "   # cells deep in air (0: as courant)\nmax_step_s = " << s.cfd.max_step_s
       << "   # largest NS step\npressure_solver = \"" << s.cfd.pressure_solver
-      << "\"   # cholmod | cg | cg_mg\n"
+      << "\"   # cholmod | cg | cg_mg\npressure_tolerance = " << s.cfd.pressure_tolerance
+      << "   # relative residual of cg and cg_mg\n"
       << "sea_extent_m = " << s.cfd.sea_extent_m << "   # the sea box around the damage\n"
       << "face_weight = \"" << s.cfd.face_weight << "\"   # level | arithmetic\n"
       << "air = \"" << s.cfd.air << "\"   # isothermal | adiabatic | incompressible\n"

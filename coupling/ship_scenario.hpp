@@ -72,6 +72,8 @@ struct ShipScenario {
     // rad/s, 0.01 s steps 0.017 and 0.372 (docs/validation/cfd-coupling.md).
     double max_step_s = 0.01;
     std::string pressure_solver = "cg_mg";  // cholmod | cg | cg_mg
+    // Relative residual at which cg and cg_mg stop (not used by cholmod).
+    double pressure_tolerance = 1e-8;
     std::vector<std::string> compartments;  // in the domain (empty: those holding water)
     // The sea box around the damage (thesis Fig. 6.1), when an open opening joins a domain
     // compartment to the sea: it reaches this far (m) beyond the damage openings outwards,

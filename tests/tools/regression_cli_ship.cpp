@@ -103,6 +103,8 @@ TEST(CliShip, BadShipCasesNameTheKeyAndWriteNothing) {
        "floodwater.cfd.air"},
       {kScen + "prr1-like-damaged-decay-cfd.toml --set floodwater.cfd.air_courant=1.5",
        "floodwater.cfd.air_courant"},
+      {kScen + "prr1-like-damaged-decay-cfd.toml --set floodwater.cfd.pressure_tolerance=0.1",
+       "floodwater.cfd.pressure_tolerance"},
   };
   for (const auto& c : cases) {
     const auto r = run("run " + c.args + " --out " + d.string());
