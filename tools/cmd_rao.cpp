@@ -122,7 +122,7 @@ RaoRow read_result(const fs::path& file) {
   r.pitch_phase = t.number("pitch_phase_deg");
   r.steady = t.boolean_or("steady", false);
   r.periods = static_cast<int>(t.integer("periods_used"));
-  // (Results written before the spread was recorded have none: nan.)
+  // (Results written before the band was recorded have none: nan, refitted on resuming.)
   r.roll_low = t.number_or("roll_low_deg_per_m", std::numeric_limits<double>::quiet_NaN());
   r.roll_high = t.number_or("roll_high_deg_per_m", std::numeric_limits<double>::quiet_NaN());
   // (A result written before end_s was recorded counts as finished at any time.end.)
@@ -144,6 +144,8 @@ void write_rao_csv(const fs::path& file, const std::map<double, RaoRow>& rows) {
   }
   core::write_text_atomically(file, o.str());
 }
+
+RaoRow fit_frequency(double omega, double zeta, const fs::path& dir);
 
 // One frequency: run, write its folder, fit. A CFD frequency checkpoints as `seaflood run`
 // does (time.checkpoint_every) and continues from its folder's checkpoint when a stopped
@@ -194,6 +196,14 @@ RaoRow run_frequency(const coupling::ShipSetup& setup, double omega, const fs::p
         }
       },
       cfd ? &checkpoint : nullptr);
+  RaoRow r = fit_frequency(omega, 0.5 * sc.waves.height, dir);
+  r.end = sc.end_time;  // (the run reached it; the last sample may lie up to output_every before)
+  core::write_text_atomically(dir / "result.toml", result_toml(r));
+  return r;
+}
+
+// The fit of a frequency's record, DIR/motions.csv, per metre of wave amplitude zeta (m).
+RaoRow fit_frequency(double omega, double zeta, const fs::path& dir) {
   const auto m = read_motion_columns(dir / "motions.csv",
                                      {"sway", "heave", "roll_deg", "pitch_deg", "wave_m"});
   const std::vector<double>& t = m.t;
@@ -206,7 +216,6 @@ RaoRow run_frequency(const coupling::ShipSetup& setup, double omega, const fs::p
   for (auto dof : {seakeeping::Roll, seakeeping::Pitch}) {
     for (double& v : x[static_cast<std::size_t>(dof)]) v /= kDeg;
   }
-  const double zeta = 0.5 * sc.waves.height;
   RaoRow r;
   r.omega = omega;
   const auto roll = coupling::fit_harmonic(t, x[seakeeping::Roll], omega);
@@ -229,8 +238,6 @@ RaoRow run_frequency(const coupling::ShipSetup& setup, double omega, const fs::p
       windows.begin() + std::min<std::ptrdiff_t>(kSpreadPeriods, std::ssize(windows));
   r.roll_low = *std::min_element(windows.begin(), spread_end) * kDeg / zeta;
   r.roll_high = *std::max_element(windows.begin(), spread_end) * kDeg / zeta;
-  r.end = sc.end_time;  // (the run reached it; the last sample may lie up to output_every before)
-  core::write_text_atomically(dir / "result.toml", result_toml(r));
   return r;
 }
 
@@ -300,8 +307,15 @@ int cmd_rao(const std::vector<std::string>& argv) {
     for (double w : omegas) {
       const fs::path result = out / folder_name(w) / "result.toml";
       if (!fs::exists(result)) continue;
-      const RaoRow r = read_result(result);
-      if (r.end >= scenario.end_time - 1e-6) done[w] = r;
+      RaoRow r = read_result(result);
+      if (r.end < scenario.end_time - 1e-6) continue;
+      // A result older than the band has it from its record, refitted (in memory only).
+      if (std::isnan(r.roll_low) && fs::exists(out / folder_name(w) / "motions.csv")) {
+        const RaoRow refit = fit_frequency(w, 0.5 * scenario.waves.height, out / folder_name(w));
+        r.roll_low = refit.roll_low;
+        r.roll_high = refit.roll_high;
+      }
+      done[w] = r;
     }
     return done;
   };

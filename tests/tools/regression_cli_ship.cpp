@@ -364,8 +364,8 @@ TEST(CliShip, RaoSweepResumesWithoutRecomputingFinishedFrequencies) {
   EXPECT_GT(low, 0.0);
   EXPECT_LE(low, table.at(1, "roll_deg_per_m"));
   EXPECT_GE(high, table.at(1, "roll_deg_per_m"));
-  // A result written before the band was recorded (no roll_low/high keys) still resumes:
-  // its row gives nan there.
+  // A result written before the band was recorded (no roll_low/high keys) still resumes,
+  // its band refitted from its motions.csv (the result itself left as it is).
   {
     std::istringstream in(row05);
     std::string older;
@@ -377,8 +377,10 @@ TEST(CliShip, RaoSweepResumesWithoutRecomputingFinishedFrequencies) {
   r = run(sweep);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("resuming: 2 frequencies already done"), std::string::npos) << r.output;
-  EXPECT_TRUE(
-      std::isnan(seaflood::test::read_csv_table(d / "rao.csv").at(0, "roll_low_deg_per_m")));
+  const auto again = seaflood::test::read_csv_table(d / "rao.csv");
+  EXPECT_NEAR(again.at(0, "roll_low_deg_per_m"), table.at(0, "roll_low_deg_per_m"), 1e-6);
+  EXPECT_NEAR(again.at(0, "roll_high_deg_per_m"), table.at(0, "roll_high_deg_per_m"), 1e-6);
+  EXPECT_EQ(slurp(d / "omega_0.5000" / "result.toml").find("roll_low"), std::string::npos);
   // Two sweeps side by side: the table and the RAO plot (python3 and matplotlib are
   // installed by tools/install-deps).
   const auto cmp = fresh("seaflood-cli-ship-rao-compare");
