@@ -78,8 +78,6 @@ class Solver {
   // The outflow of each of the case's vents in the last step (m^3/s, in NsCase::air.vents'
   // order; negative: air drawn in); zeros before the first step.
   std::vector<double> vent_flows() const;
-  // The cells each vent draws from (ns/vent_patch.hpp), in NsCase::air.vents' order.
-  const std::vector<VentPatch>& vent_patches() const { return vent_patches_; }
   // With compressible air: the water volume that clipping alpha to [0, 1] has removed so
   // far (m^3; negative: added), the one departure from the flux form's exact balance.
   double clipped_water_volume() const { return clipped_water_; }

@@ -18,8 +18,8 @@ namespace seaflood::ns {
 // reached from p's cell through interior faces within the layer (a wall or plate bounds
 // it). Each takes A in proportion to its footprint's overlap. Drawing all of a large vent's
 // air through the one cell holding p would make that cell's inflow, hence its Courant rate,
-// as many times too fast as the vent is larger than the cell: an R12 top of 0.01 m^2 over
-// 7.5 mm cells limited the barge's whole step to 0.4 ms.
+// as many times too fast as the vent is larger than the cell: R22's top of 0.01 m^2 in a
+// 7.5 mm cell limited the box barge's whole step to 0.4 ms.
 struct VentPatch {
   std::vector<int> cells;     // fluid cells, the one holding p first
   std::vector<double> areas;  // m^2 (2-D: per metre of y), summing to the vent's area

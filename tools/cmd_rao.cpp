@@ -145,7 +145,44 @@ void write_rao_csv(const fs::path& file, const std::map<double, RaoRow>& rows) {
   core::write_text_atomically(file, o.str());
 }
 
-RaoRow fit_frequency(double omega, double zeta, const fs::path& dir);
+// The fit of a frequency's record, DIR/motions.csv, per metre of wave amplitude zeta (m).
+RaoRow fit_frequency(double omega, double zeta, const fs::path& dir) {
+  const auto m = read_motion_columns(dir / "motions.csv",
+                                     {"sway", "heave", "roll_deg", "pitch_deg", "wave_m"});
+  const std::vector<double>& t = m.t;
+  const std::vector<double>& eta = m.columns[4];
+  std::array<std::vector<double>, seakeeping::kDofs> x;
+  x[seakeeping::Sway] = m.columns[0];
+  x[seakeeping::Heave] = m.columns[1];
+  x[seakeeping::Roll] = m.columns[2];
+  x[seakeeping::Pitch] = m.columns[3];
+  for (auto dof : {seakeeping::Roll, seakeeping::Pitch}) {
+    for (double& v : x[static_cast<std::size_t>(dof)]) v /= kDeg;
+  }
+  RaoRow r;
+  r.omega = omega;
+  const auto roll = coupling::fit_harmonic(t, x[seakeeping::Roll], omega);
+  const auto ref = coupling::fit_harmonic_window(t, eta, omega, roll.t_start, roll.t_end);
+  auto fit = [&](int dof, double scale, double* amp, double* phase) {
+    const auto f = coupling::fit_harmonic_window(t, x[static_cast<std::size_t>(dof)], omega,
+                                                 roll.t_start, roll.t_end);
+    *amp = f.amplitude * scale / zeta;
+    *phase = coupling::relative_phase(f, ref) * kDeg;
+  };
+  fit(seakeeping::Roll, kDeg, &r.roll, &r.roll_phase);
+  fit(seakeeping::Heave, 1.0, &r.heave, &r.heave_phase);
+  fit(seakeeping::Sway, 1.0, &r.sway, &r.sway_phase);
+  fit(seakeeping::Pitch, kDeg, &r.pitch, &r.pitch_phase);
+  r.mean_roll = roll.mean * kDeg;
+  r.steady = roll.steady;
+  r.periods = roll.periods_used;
+  const auto& windows = roll.window_amplitudes;  // [0] is the last period
+  const auto spread_end =
+      windows.begin() + std::min<std::ptrdiff_t>(kSpreadPeriods, std::ssize(windows));
+  r.roll_low = *std::min_element(windows.begin(), spread_end) * kDeg / zeta;
+  r.roll_high = *std::max_element(windows.begin(), spread_end) * kDeg / zeta;
+  return r;
+}
 
 // One frequency: run, write its folder, fit. A CFD frequency checkpoints as `seaflood run`
 // does (time.checkpoint_every) and continues from its folder's checkpoint when a stopped
@@ -199,45 +236,6 @@ RaoRow run_frequency(const coupling::ShipSetup& setup, double omega, const fs::p
   RaoRow r = fit_frequency(omega, 0.5 * sc.waves.height, dir);
   r.end = sc.end_time;  // (the run reached it; the last sample may lie up to output_every before)
   core::write_text_atomically(dir / "result.toml", result_toml(r));
-  return r;
-}
-
-// The fit of a frequency's record, DIR/motions.csv, per metre of wave amplitude zeta (m).
-RaoRow fit_frequency(double omega, double zeta, const fs::path& dir) {
-  const auto m = read_motion_columns(dir / "motions.csv",
-                                     {"sway", "heave", "roll_deg", "pitch_deg", "wave_m"});
-  const std::vector<double>& t = m.t;
-  const std::vector<double>& eta = m.columns[4];
-  std::array<std::vector<double>, seakeeping::kDofs> x;
-  x[seakeeping::Sway] = m.columns[0];
-  x[seakeeping::Heave] = m.columns[1];
-  x[seakeeping::Roll] = m.columns[2];
-  x[seakeeping::Pitch] = m.columns[3];
-  for (auto dof : {seakeeping::Roll, seakeeping::Pitch}) {
-    for (double& v : x[static_cast<std::size_t>(dof)]) v /= kDeg;
-  }
-  RaoRow r;
-  r.omega = omega;
-  const auto roll = coupling::fit_harmonic(t, x[seakeeping::Roll], omega);
-  const auto ref = coupling::fit_harmonic_window(t, eta, omega, roll.t_start, roll.t_end);
-  auto fit = [&](int dof, double scale, double* amp, double* phase) {
-    const auto f = coupling::fit_harmonic_window(t, x[static_cast<std::size_t>(dof)], omega,
-                                                 roll.t_start, roll.t_end);
-    *amp = f.amplitude * scale / zeta;
-    *phase = coupling::relative_phase(f, ref) * kDeg;
-  };
-  fit(seakeeping::Roll, kDeg, &r.roll, &r.roll_phase);
-  fit(seakeeping::Heave, 1.0, &r.heave, &r.heave_phase);
-  fit(seakeeping::Sway, 1.0, &r.sway, &r.sway_phase);
-  fit(seakeeping::Pitch, kDeg, &r.pitch, &r.pitch_phase);
-  r.mean_roll = roll.mean * kDeg;
-  r.steady = roll.steady;
-  r.periods = roll.periods_used;
-  const auto& windows = roll.window_amplitudes;  // [0] is the last period
-  const auto spread_end =
-      windows.begin() + std::min<std::ptrdiff_t>(kSpreadPeriods, std::ssize(windows));
-  r.roll_low = *std::min_element(windows.begin(), spread_end) * kDeg / zeta;
-  r.roll_high = *std::max_element(windows.begin(), spread_end) * kDeg / zeta;
   return r;
 }
 
