@@ -311,6 +311,32 @@ HarmonicFit fit_harmonic_window(const std::vector<double>& t, const std::vector<
   return f;
 }
 
+double half_frequency_amplitude(const std::vector<double>& t, const std::vector<double>& x,
+                                double omega, double t_start, double t_end) {
+  check_series(t, x, 5, "half_frequency_amplitude");
+  if (!(omega > 0.0) || !std::isfinite(omega)) {
+    throw std::invalid_argument("half_frequency_amplitude: omega must be positive, got " +
+                                std::to_string(omega));
+  }
+  const std::size_t lo = std::upper_bound(t.begin(), t.end(), t_start) - t.begin();
+  const std::size_t hi = std::upper_bound(t.begin(), t.end(), t_end) - t.begin();
+  if (hi < lo + 5) {
+    throw std::invalid_argument("half_frequency_amplitude: fewer than 5 samples in the window (" +
+                                std::to_string(t_start) + ", " + std::to_string(t_end) + "]");
+  }
+  const Eigen::Index m = static_cast<Eigen::Index>(hi - lo);
+  Eigen::MatrixXd a(m, 5);
+  Eigen::VectorXd b(m);
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const double tk = t[lo + k];
+    a.row(k) << 1.0, std::cos(omega * tk), std::sin(omega * tk), std::cos(0.5 * omega * tk),
+        std::sin(0.5 * omega * tk);
+    b(k) = x[lo + k];
+  }
+  const Eigen::VectorXd c = a.colPivHouseholderQr().solve(b);
+  return std::hypot(c(3), c(4));
+}
+
 HarmonicFit fit_harmonic(const std::vector<double>& t, const std::vector<double>& x, double omega,
                          const HarmonicFitOptions& options) {
   check_series(t, x, 3, "fit_harmonic");

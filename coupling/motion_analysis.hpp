@@ -173,6 +173,16 @@ HarmonicFit fit_harmonic(const std::vector<double>& t, const std::vector<double>
 HarmonicFit fit_harmonic_window(const std::vector<double>& t, const std::vector<double>& x,
                                 double omega, double t_start, double t_end);
 
+// The response at half the forcing frequency, omega / 2, beside the one at omega: the
+// least-squares fit of c0 + c1 cos(w t) + s1 sin(w t) + c2 cos(w t / 2) + s2 sin(w t / 2)
+// on the samples with t_start < t <= t_end (a window of an even number of periods of w
+// makes the two pairs orthogonal), returning hypot(c2, s2). A roll at w / 2 that grows in
+// regular waves of w is the principal parametric resonance (w twice the natural roll
+// frequency; Mathieu's equation, e.g. ITTC Recommended Procedure 7.5-02-07-04.3, 2017); the
+// fit at w alone, over an odd number of periods, takes part of it in.
+double half_frequency_amplitude(const std::vector<double>& t, const std::vector<double>& x,
+                                double omega, double t_start, double t_end);
+
 // Phase of `response` relative to `reference`, wrapped to (-pi, pi].
 double relative_phase(const HarmonicFit& response, const HarmonicFit& reference);
 

@@ -53,8 +53,9 @@ const char* kUsage =
     "pitch_deg_per_m per metre of wave AMPLITUDE, mean_roll_deg, phases in deg relative to the\n"
     "wave elevation at the origin, steady, periods_used, and roll_low_deg_per_m and\n"
     "roll_high_deg_per_m: the least and greatest one-period roll fit over the last 10 periods,\n"
-    "the band an unsteady response strays over) after each frequency, and DIR/rao.png at the\n"
-    "end (the band drawn as a bar at each point).\n"
+    "the band an unsteady response strays over, and roll_half_frequency_deg: the roll at half\n"
+    "the wave frequency over the last 4 periods, in deg, a parametric resonance where it\n"
+    "grows) after each frequency, and DIR/rao.png at the end (the band drawn as a bar).\n"
     "A stopped sweep resumes with the same command: finished frequencies are kept, and a CFD\n"
     "frequency continues from its folder's checkpoint.bin (every time.checkpoint_every s).\n"
     "Rerun with a later time.end (--set time.end=T), a finished frequency is continued to T\n"
@@ -69,6 +70,7 @@ const char* kUsage =
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr int kSpreadPeriods = 10;  // the periods that roll_low and roll_high look over
+constexpr int kHalfPeriods = 4;     // two periods of omega / 2, for roll_half
 
 struct RaoRow {
   double omega = 0.0;
@@ -80,6 +82,9 @@ struct RaoRow {
   // last kSpreadPeriods periods: how far an unsteady (beating) response strays from the fit.
   double roll_low = std::numeric_limits<double>::quiet_NaN();
   double roll_high = std::numeric_limits<double>::quiet_NaN();
+  // The roll at half the wave frequency (deg, not per metre: a parametric response is not
+  // linear in the wave), fitted with the one at omega over the last kHalfPeriods periods.
+  double roll_half = std::numeric_limits<double>::quiet_NaN();
   double end = std::numeric_limits<double>::infinity();  // s, the time.end the run reached
 };
 
@@ -91,7 +96,7 @@ std::string folder_name(double omega) {
 
 std::string result_toml(const RaoRow& r) {
   std::ostringstream o;
-  o << std::setprecision(10)
+  o << std::setprecision(17)  // (round-trips: rank 0 gathers rao.csv from these files)
     << "# RAO at one frequency (seaflood rao); per metre of wave amplitude\n"
     << "omega = " << r.omega << "\nroll_deg_per_m = " << r.roll << "\nheave_m_per_m = " << r.heave
     << "\nsway_m_per_m = " << r.sway << "\npitch_deg_per_m = " << r.pitch
@@ -103,6 +108,11 @@ std::string result_toml(const RaoRow& r) {
     << "   # least and greatest one-period fit over the last " << kSpreadPeriods << " periods"
     << "\nend_s = " << r.end
     << "   # s, the time.end its run reached: a rerun with a later one continues it\n";
+  if (std::isfinite(r.roll_half)) {  // (none when the record holds fewer periods)
+    o << "roll_half_frequency_deg = " << r.roll_half
+      << "   # deg: the roll at omega / 2 (a parametric resonance), last " << kHalfPeriods
+      << " periods\n";
+  }
   return o.str();
 }
 
@@ -125,6 +135,7 @@ RaoRow read_result(const fs::path& file) {
   // (Results written before the band was recorded have none: nan, refitted on resuming.)
   r.roll_low = t.number_or("roll_low_deg_per_m", std::numeric_limits<double>::quiet_NaN());
   r.roll_high = t.number_or("roll_high_deg_per_m", std::numeric_limits<double>::quiet_NaN());
+  r.roll_half = t.number_or("roll_half_frequency_deg", std::numeric_limits<double>::quiet_NaN());
   // (A result written before end_s was recorded counts as finished at any time.end.)
   r.end = t.number_or("end_s", std::numeric_limits<double>::infinity());
   return r;
@@ -135,12 +146,12 @@ void write_rao_csv(const fs::path& file, const std::map<double, RaoRow>& rows) {
   o << std::setprecision(8)
     << "omega,roll_deg_per_m,heave_m_per_m,sway_m_per_m,pitch_deg_per_m,mean_roll_deg,"
        "roll_phase_deg,heave_phase_deg,sway_phase_deg,pitch_phase_deg,steady,periods_used,"
-       "roll_low_deg_per_m,roll_high_deg_per_m\n";
+       "roll_low_deg_per_m,roll_high_deg_per_m,roll_half_frequency_deg\n";
   for (const auto& [w, r] : rows) {
     o << r.omega << "," << r.roll << "," << r.heave << "," << r.sway << "," << r.pitch << ","
       << r.mean_roll << "," << r.roll_phase << "," << r.heave_phase << "," << r.sway_phase << ","
       << r.pitch_phase << "," << (r.steady ? 1 : 0) << "," << r.periods << "," << r.roll_low << ","
-      << r.roll_high << "\n";
+      << r.roll_high << "," << r.roll_half << "\n";
   }
   core::write_text_atomically(file, o.str());
 }
@@ -181,6 +192,13 @@ RaoRow fit_frequency(double omega, double zeta, const fs::path& dir) {
       windows.begin() + std::min<std::ptrdiff_t>(kSpreadPeriods, std::ssize(windows));
   r.roll_low = *std::min_element(windows.begin(), spread_end) * kDeg / zeta;
   r.roll_high = *std::max_element(windows.begin(), spread_end) * kDeg / zeta;
+  if (roll.windows_available >= kHalfPeriods) {
+    const double end = t.back();
+    r.roll_half = coupling::half_frequency_amplitude(
+                      t, x[seakeeping::Roll], omega,
+                      end - kHalfPeriods * 2.0 * std::numbers::pi / omega, end) *
+                  kDeg;
+  }
   return r;
 }
 
@@ -307,11 +325,14 @@ int cmd_rao(const std::vector<std::string>& argv) {
       if (!fs::exists(result)) continue;
       RaoRow r = read_result(result);
       if (r.end < scenario.end_time - 1e-6) continue;
-      // A result older than the band has it from its record, refitted (in memory only).
-      if (std::isnan(r.roll_low) && fs::exists(out / folder_name(w) / "motions.csv")) {
+      // A result older than the band and the half-frequency roll has them from its record,
+      // refitted (in memory only).
+      if ((std::isnan(r.roll_low) || std::isnan(r.roll_half)) &&
+          fs::exists(out / folder_name(w) / "motions.csv")) {
         const RaoRow refit = fit_frequency(w, 0.5 * scenario.waves.height, out / folder_name(w));
         r.roll_low = refit.roll_low;
         r.roll_high = refit.roll_high;
+        r.roll_half = refit.roll_half;
       }
       done[w] = r;
     }
@@ -344,8 +365,12 @@ int cmd_rao(const std::vector<std::string>& argv) {
         if (ranks.rank() == 0) write_rao_csv(out / "rao.csv", rows);
         std::ostringstream m;
         m << "omega " << w << " rad/s: roll " << r.roll << " deg/m, heave " << r.heave
-          << " m/m, mean roll " << r.mean_roll << " deg" << (r.steady ? "" : " (NOT steady)")
-          << " [" << rows.size() << "/" << omegas.size() << "]";
+          << " m/m, mean roll " << r.mean_roll << " deg" << (r.steady ? "" : " (NOT steady)");
+        // A roll at omega / 2 beyond a tenth of the one at omega: say so (parametric roll).
+        if (r.roll_half > 0.1 * r.roll * 0.5 * scenario.waves.height) {
+          m << ", roll at omega/2 " << r.roll_half << " deg (parametric?)";
+        }
+        m << " [" << rows.size() << "/" << omegas.size() << "]";
         say(m.str());
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> g(lock);

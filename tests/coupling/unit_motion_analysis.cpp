@@ -268,6 +268,25 @@ TEST(HarmonicFit, WithNoise) {
   EXPECT_NEAR(f.residual_rms / c.noise, 1.0, 0.05);
 }
 
+// A response at w / 2 (a parametric roll) beside the one at w: the joint fit over 4 periods
+// of w finds each exactly; a pure response at w gives none at w / 2.
+TEST(HarmonicFit, FindsTheResponseAtHalfTheFrequency) {
+  const double w = 0.75;
+  std::vector<double> t, x, pure;
+  for (double tk = 0.0; tk <= 100.0; tk += 0.1) {
+    t.push_back(tk);
+    x.push_back(-3.2 + 0.7 * std::cos(w * tk + 0.4) + 2.5 * std::sin(0.5 * w * tk - 1.1));
+    pure.push_back(-3.2 + 0.7 * std::cos(w * tk + 0.4));
+  }
+  const double end = t.back(), start = end - 4.0 * 2.0 * kPi / w;
+  EXPECT_NEAR(half_frequency_amplitude(t, x, w, start, end), 2.5, 1e-9);
+  EXPECT_NEAR(half_frequency_amplitude(t, pure, w, start, end), 0.0, 1e-9);
+  // The fit at w alone over 3 periods takes part of the w / 2 response in.
+  const double three = end - 3.0 * 2.0 * kPi / w;
+  EXPECT_GT(std::abs(fit_harmonic_window(t, x, w, three, end).amplitude - 0.7), 0.05);
+  EXPECT_THROW(half_frequency_amplitude(t, x, w, end - 0.2, end), std::invalid_argument);
+}
+
 TEST(HarmonicFit, ReportsTooShortRecordHonestly) {
   HarmonicCase c;
   c.duration = 60.0;  // 7.6 periods: the transient (2 e^{-0.024 t} ~ 0.5 at the end) dominates
