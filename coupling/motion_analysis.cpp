@@ -273,30 +273,57 @@ DimensionalRollDamping dimensional_roll_damping(const RollDecay& decay, double r
   return d;
 }
 
-HarmonicFit fit_harmonic_window(const std::vector<double>& t, const std::vector<double>& x,
-                                double omega, double t_start, double t_end) {
-  check_series(t, x, 3, "fit_harmonic");
-  if (!(omega > 0.0) || !std::isfinite(omega)) {
-    throw std::invalid_argument("fit_harmonic: omega must be positive, got " +
-                                std::to_string(omega));
+namespace {
+
+// Least squares of x on 1, cos(w t), sin(w t) for each w of `omegas`, over the samples with
+// t_start < t <= t_end: the coefficients in that order, and the rms residual.
+struct HarmonicLeastSquares {
+  Eigen::VectorXd c;
+  double residual_rms = 0.0;
+};
+
+HarmonicLeastSquares harmonic_least_squares(const std::vector<double>& t,
+                                            const std::vector<double>& x,
+                                            const std::vector<double>& omegas, double t_start,
+                                            double t_end, const std::string& who) {
+  const std::size_t unknowns = 1 + 2 * omegas.size();
+  check_series(t, x, unknowns, who.c_str());
+  if (!(omegas.front() > 0.0) || !std::isfinite(omegas.front())) {
+    throw std::invalid_argument(who + ": omega must be positive, got " +
+                                std::to_string(omegas.front()));
   }
   const std::size_t lo = std::upper_bound(t.begin(), t.end(), t_start) - t.begin();
   const std::size_t hi = std::upper_bound(t.begin(), t.end(), t_end) - t.begin();
-  if (hi < lo + 3) {
-    throw std::invalid_argument("fit_harmonic: fewer than 3 samples in the window (" +
-                                std::to_string(t_start) + ", " + std::to_string(t_end) + "]");
+  if (hi < lo + unknowns) {
+    throw std::invalid_argument(who + ": fewer than " + std::to_string(unknowns) +
+                                " samples in the window (" + std::to_string(t_start) + ", " +
+                                std::to_string(t_end) + "]");
   }
   const Eigen::Index m = static_cast<Eigen::Index>(hi - lo);
-  Eigen::MatrixXd a(m, 3);
+  Eigen::MatrixXd a(m, static_cast<Eigen::Index>(unknowns));
   Eigen::VectorXd b(m);
   for (Eigen::Index k = 0; k < m; ++k) {
     const double tk = t[lo + k];
     a(k, 0) = 1.0;
-    a(k, 1) = std::cos(omega * tk);
-    a(k, 2) = std::sin(omega * tk);
+    for (std::size_t j = 0; j < omegas.size(); ++j) {
+      const auto col = static_cast<Eigen::Index>(1 + 2 * j);
+      a(k, col) = std::cos(omegas[j] * tk);
+      a(k, col + 1) = std::sin(omegas[j] * tk);
+    }
     b(k) = x[lo + k];
   }
-  const Eigen::Vector3d c = a.colPivHouseholderQr().solve(b);
+  HarmonicLeastSquares r;
+  r.c = a.colPivHouseholderQr().solve(b);
+  r.residual_rms = std::sqrt((a * r.c - b).squaredNorm() / static_cast<double>(m));
+  return r;
+}
+
+}  // namespace
+
+HarmonicFit fit_harmonic_window(const std::vector<double>& t, const std::vector<double>& x,
+                                double omega, double t_start, double t_end) {
+  const auto ls = harmonic_least_squares(t, x, {omega}, t_start, t_end, "fit_harmonic");
+  const Eigen::VectorXd& c = ls.c;
   HarmonicFit f;
   f.omega = omega;
   f.mean = c(0);
@@ -307,34 +334,15 @@ HarmonicFit fit_harmonic_window(const std::vector<double>& t, const std::vector<
   f.t_start = t_start;
   f.t_end = t_end;
   f.periods_used = static_cast<int>(std::lround((t_end - t_start) * omega / (2.0 * kPi)));
-  f.residual_rms = std::sqrt((a * c - b).squaredNorm() / static_cast<double>(m));
+  f.residual_rms = ls.residual_rms;
   return f;
 }
 
 double half_frequency_amplitude(const std::vector<double>& t, const std::vector<double>& x,
                                 double omega, double t_start, double t_end) {
-  check_series(t, x, 5, "half_frequency_amplitude");
-  if (!(omega > 0.0) || !std::isfinite(omega)) {
-    throw std::invalid_argument("half_frequency_amplitude: omega must be positive, got " +
-                                std::to_string(omega));
-  }
-  const std::size_t lo = std::upper_bound(t.begin(), t.end(), t_start) - t.begin();
-  const std::size_t hi = std::upper_bound(t.begin(), t.end(), t_end) - t.begin();
-  if (hi < lo + 5) {
-    throw std::invalid_argument("half_frequency_amplitude: fewer than 5 samples in the window (" +
-                                std::to_string(t_start) + ", " + std::to_string(t_end) + "]");
-  }
-  const Eigen::Index m = static_cast<Eigen::Index>(hi - lo);
-  Eigen::MatrixXd a(m, 5);
-  Eigen::VectorXd b(m);
-  for (Eigen::Index k = 0; k < m; ++k) {
-    const double tk = t[lo + k];
-    a.row(k) << 1.0, std::cos(omega * tk), std::sin(omega * tk), std::cos(0.5 * omega * tk),
-        std::sin(0.5 * omega * tk);
-    b(k) = x[lo + k];
-  }
-  const Eigen::VectorXd c = a.colPivHouseholderQr().solve(b);
-  return std::hypot(c(3), c(4));
+  const auto ls = harmonic_least_squares(t, x, {omega, 0.5 * omega}, t_start, t_end,
+                                         "half_frequency_amplitude");
+  return std::hypot(ls.c(3), ls.c(4));
 }
 
 HarmonicFit fit_harmonic(const std::vector<double>& t, const std::vector<double>& x, double omega,
