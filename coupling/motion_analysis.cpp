@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -320,11 +321,64 @@ HarmonicLeastSquares harmonic_least_squares(const std::vector<double>& t,
 
 }  // namespace
 
+std::vector<RollCycleDamping> roll_damping_by_component(
+    const std::vector<double>& t, const std::vector<double>& roll,
+    const std::vector<double>& roll_rate, const std::vector<std::vector<double>>& moments,
+    double mean, int min_samples) {
+  check_series(t, roll, 4, "roll_damping_by_component");
+  check_series(t, roll_rate, 4, "roll_damping_by_component");
+  for (const auto& m : moments) check_series(t, m, 4, "roll_damping_by_component");
+  // The samples of each cycle: from the first sample at or above the mean after one upward
+  // crossing to the last before the next (a whole number of samples per cycle: the fit
+  // needs no interpolation).
+  std::vector<std::size_t> starts;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    if (roll[i - 1] < mean && roll[i] >= mean) starts.push_back(i);
+  }
+  std::vector<RollCycleDamping> cycles;
+  for (std::size_t c = 0; c + 1 < starts.size(); ++c) {
+    const std::size_t lo = starts[c], hi = starts[c + 1];  // samples [lo, hi)
+    const auto n = static_cast<Eigen::Index>(hi - lo);
+    if (n < std::max(min_samples, 4)) continue;
+    Eigen::MatrixXd a(n, 3);
+    double top = -std::numeric_limits<double>::infinity(), bottom = -top;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      a(k, 0) = 1.0;
+      a(k, 1) = roll[lo + k] - mean;
+      a(k, 2) = roll_rate[lo + k];
+      top = std::max(top, roll[lo + k]);
+      bottom = std::min(bottom, roll[lo + k]);
+    }
+    const auto qr = a.colPivHouseholderQr();
+    RollCycleDamping cycle;
+    cycle.t_start = t[lo];
+    cycle.t_end = t[hi];
+    cycle.amplitude = 0.5 * (top - bottom);
+    for (const auto& m : moments) {
+      Eigen::VectorXd b(n);
+      for (Eigen::Index k = 0; k < n; ++k) b(k) = m[lo + k];
+      const Eigen::VectorXd coef = qr.solve(b);
+      cycle.restoring.push_back(-coef(1));
+      cycle.damping.push_back(-coef(2));
+    }
+    cycles.push_back(std::move(cycle));
+  }
+  return cycles;
+}
+
 HarmonicFit fit_harmonic_window(const std::vector<double>& t, const std::vector<double>& x,
-                                double omega, double t_start, double t_end) {
-  const auto ls = harmonic_least_squares(t, x, {omega}, t_start, t_end, "fit_harmonic");
+                                double omega, double t_start, double t_end,
+                                bool with_half_frequency) {
+  // Two periods less a sample's rounding: a window of exactly two periods qualifies.
+  const bool joint =
+      with_half_frequency && (t_end - t_start) * omega >= 2.0 * (2.0 * kPi) * (1.0 - 1e-9);
+  const auto ls =
+      joint ? harmonic_least_squares(t, x, {omega, 0.5 * omega}, t_start, t_end, "fit_harmonic")
+            : harmonic_least_squares(t, x, {omega}, t_start, t_end, "fit_harmonic");
   const Eigen::VectorXd& c = ls.c;
   HarmonicFit f;
+  f.with_half_frequency = joint;
+  if (joint) f.half_amplitude = std::hypot(c(3), c(4));
   f.omega = omega;
   f.mean = c(0);
   f.cos_coefficient = c(1);
@@ -390,7 +444,8 @@ HarmonicFit fit_harmonic(const std::vector<double>& t, const std::vector<double>
       spread = std::max(spread, std::abs(amplitudes[j] - a_last) / scale);
     }
   }
-  HarmonicFit f = fit_harmonic_window(t, x, omega, t_end - windows * window, t_end);
+  HarmonicFit f = fit_harmonic_window(t, x, omega, t_end - windows * window, t_end,
+                                      options.with_half_frequency);
   f.periods_used = windows * options.window_periods;
   f.steady = steady;
   f.amplitude_spread = spread;

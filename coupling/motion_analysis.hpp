@@ -127,6 +127,30 @@ struct DimensionalRollDamping {
 // From a decay analysed in radians and the roll inertia I (kg m^2, rigid body + added).
 DimensionalRollDamping dimensional_roll_damping(const RollDecay& decay, double roll_inertia);
 
+// Roll damping by load component (the energy method: the work per cycle, as Himeno 1981
+// Sec. 2 linearises a damping and as a forced-roll test measures a tank's; e.g. Faltinsen
+// and Timokha, "Sloshing", 2009, Sec. 1.4). Over each whole roll cycle, from one upward
+// crossing of the mean to the next, each roll moment component M_c (N m) is fitted by least
+// squares as
+//   M_c = a_c - K_c (phi - mean) - B_c phi'.
+// Over a cycle of a sine 1, phi and phi' are orthogonal, so B_c = -int M_c phi' dt /
+// int phi'^2 dt: the energy the component takes out of the roll per cycle (positive:
+// dissipative) with its conservative part (K_c: restoring, less the inertia in phase with
+// phi) left out. The components of a ship run (loads.csv) sum to the rigid-body inertia's moment,
+// so the B_c sum to the whole damping, and B_c / sum B times the decay's damping ratio is each
+// component's share of it. Cycles shorter than `min_samples` samples are skipped.
+struct RollCycleDamping {
+  double t_start = 0.0, t_end = 0.0;  // s, the upward crossings that bound the cycle
+  double amplitude = 0.0;             // half the cycle's range of phi, in the unit of phi
+  std::vector<double> damping;        // B_c, N m s per unit of phi
+  std::vector<double> restoring;      // K_c, N m per unit of phi (positive: restoring)
+};
+
+std::vector<RollCycleDamping> roll_damping_by_component(
+    const std::vector<double>& t, const std::vector<double>& roll,
+    const std::vector<double>& roll_rate, const std::vector<std::vector<double>>& moments,
+    double mean, int min_samples = 8);
+
 // ---------------------------------------------------------------------------------------
 // Harmonic fit (RAO)
 // ---------------------------------------------------------------------------------------
@@ -143,10 +167,17 @@ DimensionalRollDamping dimensional_roll_damping(const RollDecay& decay, double r
 // creep through as it could with successive differences). The criterion is met when that
 // run has at least min_windows windows; the final fit uses the whole run. When it is not
 // met, the fit uses the last min(min_windows, available) windows and says so.
+//
+// with_half_frequency: the final fit (not the windows' test) is made jointly with a response
+// at omega / 2 when it spans at least two periods of omega (fit_harmonic_window's flag). A
+// parametric roll at omega / 2 then no longer leaks into the response at omega: over 3
+// periods the fit at omega alone took 2.37 deg/m where the joint one gives 1.29
+// (docs/validation/cfd-coupling.md, the intact ship with water at 0.75 rad/s).
 struct HarmonicFitOptions {
   double tolerance = 0.01;
   int window_periods = 1;
   int min_windows = 3;
+  bool with_half_frequency = false;
 };
 
 struct HarmonicFit {
@@ -163,6 +194,8 @@ struct HarmonicFit {
   int windows_available = 0;              // whole windows in the record
   std::vector<double> window_amplitudes;  // A_j, j = 0 the last window, going back in time
   double residual_rms = 0.0;              // of x - fit over the fitted window
+  bool with_half_frequency = false;       // the fit at omega was joint with one at omega / 2
+  double half_amplitude = 0.0;            // that response's amplitude (0 when not fitted)
 };
 
 HarmonicFit fit_harmonic(const std::vector<double>& t, const std::vector<double>& x, double omega,
@@ -170,8 +203,12 @@ HarmonicFit fit_harmonic(const std::vector<double>& t, const std::vector<double>
 
 // The plain least-squares fit on the samples with t_start < t <= t_end (for a reference
 // signal on the window chosen for the response); steady is false, the criterion unused.
+// with_half_frequency: fitted jointly with c2 cos(w t / 2) + s2 sin(w t / 2) (see
+// half_frequency_amplitude) when the window spans at least two periods of w (below that the
+// two pairs are too nearly dependent); the mean, amplitude and phase are those at w.
 HarmonicFit fit_harmonic_window(const std::vector<double>& t, const std::vector<double>& x,
-                                double omega, double t_start, double t_end);
+                                double omega, double t_start, double t_end,
+                                bool with_half_frequency = false);
 
 // The response at half the forcing frequency, omega / 2, beside the one at omega: the
 // least-squares fit of c0 + c1 cos(w t) + s1 sin(w t) + c2 cos(w t / 2) + s2 sin(w t / 2)

@@ -1,5 +1,6 @@
 // `seaflood decay DIR`: the natural roll frequency and damping of a roll-decay run
 // (motions.csv), by coupling::analyse_roll_decay (peaks, zero crossings, Himeno's fit).
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -8,6 +9,7 @@
 #include <sstream>
 
 #include "core/atomic_file.hpp"
+#include "core/input_error.hpp"
 #include "coupling/motion_analysis.hpp"
 #include "tools/cli_args.hpp"
 #include "tools/commands.hpp"
@@ -26,9 +28,80 @@ const char* kUsage =
     "the equivalent linear damping ratio and the linear + quadratic coefficients of\n"
     "zeta_eq = p1 + p2 phi_a (Himeno 1981). Prints them, writes DIR/decay.toml, and plots\n"
     "DIR/decay.png (python3 + matplotlib).\n"
+    "With DIR/loads.csv beside it (a ship run), it also splits the damping over the roll\n"
+    "moment's components (radiation with viscous, floodwater, hydrostatic, wave excitation):\n"
+    "over each whole roll cycle of the analysed span each component is fitted as\n"
+    "a - K (phi - mean) - B phi', B its damping (N m s/rad, positive: it takes energy out of\n"
+    "the roll) and K its restoring less its in-phase inertia (N m/rad). The mean B, its share\n"
+    "of the sum and that share of the damping ratio go to the printout and decay.toml, the\n"
+    "cycles to DIR/decay_components.csv.\n"
     "  --skip N            leave out the first N extrema (release transient); default 0\n"
     "  --min-amplitude DEG stop at the first extremum below this amplitude; default 0.05 deg\n";
 constexpr double kDeg = std::numbers::pi / 180.0;
+
+// The roll moment's components of a ship run's loads.csv, as ShipOutputs writes them.
+const char* const kComponents[] = {"wave_excitation", "radiation", "floodwater", "hydrostatic"};
+
+// The damping split over the components (coupling::roll_damping_by_component) for the cycles
+// inside the decay's analysed span: decay.toml's section, and DIR/decay_components.csv.
+std::string damping_by_component(const fs::path& dir, const coupling::RollDecay& d) {
+  std::vector<std::string> names;
+  for (const char* c : kComponents) names.push_back(std::string("roll_") + c + "_Nm");
+  const auto loads = read_motion_columns(dir / "loads.csv", names);
+  const auto m = read_motion_columns(dir / "motions.csv", {"roll_deg", "roll_rate_deg_s"});
+  const std::size_t n = std::min(loads.t.size(), m.t.size());
+  std::vector<double> t(m.t.begin(), m.t.begin() + static_cast<std::ptrdiff_t>(n)), roll(n),
+      rate(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::abs(loads.t[i] - t[i]) > 1e-9 * std::max(1.0, std::abs(t[i]))) {
+      throw core::InputError((dir / "loads.csv").string(), static_cast<int>(i) + 2, "t",
+                             "its times differ from motions.csv's");
+    }
+    roll[i] = m.columns[0][i] * kDeg;
+    rate[i] = m.columns[1][i] * kDeg;
+  }
+  std::vector<std::vector<double>> moments;
+  for (const auto& c : loads.columns) moments.emplace_back(c.begin(), c.begin() + n);
+  const auto& used = d.extrema;
+  const double from = used[static_cast<std::size_t>(d.first_extremum)].t;
+  const double to = used[static_cast<std::size_t>(d.first_extremum + d.extrema_used - 1)].t;
+  std::vector<coupling::RollCycleDamping> cycles;
+  for (auto& c : coupling::roll_damping_by_component(t, roll, rate, moments, d.mean)) {
+    if (c.t_start >= from && c.t_end <= to) cycles.push_back(std::move(c));
+  }
+  std::ostringstream csv;
+  csv << std::setprecision(9) << "t_start,t_end,amplitude_deg";
+  for (const char* c : kComponents) csv << ",B_" << c << "_Nms_per_rad";
+  for (const char* c : kComponents) csv << ",K_" << c << "_Nm_per_rad";
+  csv << "\n";
+  std::vector<double> mean_b(std::size(kComponents), 0.0);
+  for (const auto& c : cycles) {
+    csv << c.t_start << "," << c.t_end << "," << c.amplitude / kDeg;
+    for (double b : c.damping) csv << "," << b;
+    for (double k : c.restoring) csv << "," << k;
+    csv << "\n";
+    for (std::size_t j = 0; j < mean_b.size(); ++j) {
+      mean_b[j] += c.damping[j] / static_cast<double>(cycles.size());
+    }
+  }
+  core::write_text_atomically(dir / "decay_components.csv", csv.str());
+  std::ostringstream r;
+  r << std::setprecision(6) << "\n[damping_by_component]   # mean over " << cycles.size()
+    << " whole roll cycles";
+  if (cycles.empty()) return r.str() + " (none inside the analysed span)\n";
+  r << ", " << cycles.front().t_start << "-" << cycles.back().t_end
+    << " s; B in N m s/rad (positive: dissipative)\n";
+  double total = 0.0;
+  for (double b : mean_b) total += b;
+  for (std::size_t j = 0; j < mean_b.size(); ++j) {
+    const double share = mean_b[j] / total;
+    r << kComponents[j] << "_Nms_per_rad = " << mean_b[j] << "\n"
+      << kComponents[j] << "_damping_ratio = " << share * d.damping_ratio << "   # "
+      << std::setprecision(3) << 100.0 * share << std::setprecision(6)
+      << "% of the damping ratio\n";
+  }
+  return r.str();
+}
 }  // namespace
 
 int cmd_decay(const std::vector<std::string>& argv) {
@@ -58,6 +131,7 @@ int cmd_decay(const std::vector<std::string>& argv) {
     << "p1 = " << d.p1 << "                 # zeta_eq = p1 + p2 phi_a (phi_a in rad)\n"
     << "p2_per_rad = " << d.p2 << "\n"
     << "quadratic_coefficient_per_rad = " << d.quadratic_coefficient << "\n";
+  if (fs::exists(dir / "loads.csv")) r << damping_by_component(dir, d);
   std::cout << r.str();
   core::write_text_atomically(dir / "decay.toml", r.str());
   if (plot) {

@@ -49,10 +49,13 @@ const char* kUsage =
     "The response is the harmonic fit at the wave frequency over whole periods at the end of\n"
     "the record, once the amplitude of one-period windows stays within 1% of the last one's\n"
     "for at least 3 periods (the `steady` column says whether that held; lengthen time.end if\n"
-    "not). Writes DIR/rao.csv (omega rad/s, roll_deg_per_m, heave_m_per_m, sway_m_per_m,\n"
+    "not), fitted jointly with a response at half the wave frequency so that a parametric\n"
+    "roll does not leak into it (a result of an older fit is refitted on resuming). Writes "
+    "DIR/rao.csv (omega rad/s, roll_deg_per_m, heave_m_per_m, sway_m_per_m,\n"
     "pitch_deg_per_m per metre of wave AMPLITUDE, mean_roll_deg, phases in deg relative to the\n"
     "wave elevation at the origin, steady, periods_used, and roll_low_deg_per_m and\n"
-    "roll_high_deg_per_m: the least and greatest one-period roll fit over the last 10 periods,\n"
+    "roll_high_deg_per_m: the least and greatest two-period roll fit (joint with omega/2) over\n"
+    "the last 10 periods,\n"
     "the band an unsteady response strays over, and roll_half_frequency_deg: the roll at half\n"
     "the wave frequency over the last 4 periods, in deg, a parametric resonance where it\n"
     "grows) after each frequency, and DIR/rao.png at the end (the band drawn as a bar).\n"
@@ -71,6 +74,10 @@ const char* kUsage =
 constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr int kSpreadPeriods = 10;  // the periods that roll_low and roll_high look over
 constexpr int kHalfPeriods = 4;     // two periods of omega / 2, for roll_half
+// The fit's version in result.toml (`fit`): 2 fits the response at omega jointly with one at
+// omega / 2 (HarmonicFitOptions::with_half_frequency); a result of an older fit (none, 1) is
+// refitted from its motions.csv when the sweep resumes.
+constexpr int kFitVersion = 2;
 
 struct RaoRow {
   double omega = 0.0;
@@ -78,14 +85,17 @@ struct RaoRow {
   double roll_phase = 0, heave_phase = 0, sway_phase = 0, pitch_phase = 0;
   bool steady = false;
   int periods = 0;
-  // The least and greatest roll amplitude (deg/m) of the one-period fits over the record's
-  // last kSpreadPeriods periods: how far an unsteady (beating) response strays from the fit.
+  // The least and greatest roll amplitude (deg/m) of the two-period fits (joint with omega / 2,
+  // sliding by one period) over the record's last kSpreadPeriods periods: how far an unsteady
+  // (beating) response strays from the fit. (One-period fits at omega alone, before fit 2,
+  // took a parametric roll in: 5.3-8.1 deg/m about a 1.2 deg/m response.)
   double roll_low = std::numeric_limits<double>::quiet_NaN();
   double roll_high = std::numeric_limits<double>::quiet_NaN();
   // The roll at half the wave frequency (deg, not per metre: a parametric response is not
   // linear in the wave), fitted with the one at omega over the last kHalfPeriods periods.
   double roll_half = std::numeric_limits<double>::quiet_NaN();
   double end = std::numeric_limits<double>::infinity();  // s, the time.end the run reached
+  int fit = kFitVersion;                                 // the fit that made it
 };
 
 std::string folder_name(double omega) {
@@ -105,9 +115,12 @@ std::string result_toml(const RaoRow& r) {
     << "\npitch_phase_deg = " << r.pitch_phase << "\nsteady = " << (r.steady ? "true" : "false")
     << "\nperiods_used = " << r.periods << "\nroll_low_deg_per_m = " << r.roll_low
     << "\nroll_high_deg_per_m = " << r.roll_high
-    << "   # least and greatest one-period fit over the last " << kSpreadPeriods << " periods"
-    << "\nend_s = " << r.end
-    << "   # s, the time.end its run reached: a rerun with a later one continues it\n";
+    << "   # least and greatest two-period fit over the last " << kSpreadPeriods << " periods"
+    << "\nfit = " << r.fit << "   # the fit's version: 2, at omega jointly with omega / 2\n";
+  if (std::isfinite(r.end)) {  // (none for a result from before end_s was recorded)
+    o << "end_s = " << r.end
+      << "   # s, the time.end its run reached: a rerun with a later one continues it\n";
+  }
   if (std::isfinite(r.roll_half)) {  // (none when the record holds fewer periods)
     o << "roll_half_frequency_deg = " << r.roll_half
       << "   # deg: the roll at omega / 2 (a parametric resonance), last " << kHalfPeriods
@@ -138,6 +151,7 @@ RaoRow read_result(const fs::path& file) {
   r.roll_half = t.number_or("roll_half_frequency_deg", std::numeric_limits<double>::quiet_NaN());
   // (A result written before end_s was recorded counts as finished at any time.end.)
   r.end = t.number_or("end_s", std::numeric_limits<double>::infinity());
+  r.fit = static_cast<int>(t.integer_or("fit", 1));
   return r;
 }
 
@@ -172,11 +186,13 @@ RaoRow fit_frequency(double omega, double zeta, const fs::path& dir) {
   }
   RaoRow r;
   r.omega = omega;
-  const auto roll = coupling::fit_harmonic(t, x[seakeeping::Roll], omega);
-  const auto ref = coupling::fit_harmonic_window(t, eta, omega, roll.t_start, roll.t_end);
+  coupling::HarmonicFitOptions options;
+  options.with_half_frequency = true;
+  const auto roll = coupling::fit_harmonic(t, x[seakeeping::Roll], omega, options);
+  const auto ref = coupling::fit_harmonic_window(t, eta, omega, roll.t_start, roll.t_end, true);
   auto fit = [&](int dof, double scale, double* amp, double* phase) {
     const auto f = coupling::fit_harmonic_window(t, x[static_cast<std::size_t>(dof)], omega,
-                                                 roll.t_start, roll.t_end);
+                                                 roll.t_start, roll.t_end, true);
     *amp = f.amplitude * scale / zeta;
     *phase = coupling::relative_phase(f, ref) * kDeg;
   };
@@ -187,13 +203,18 @@ RaoRow fit_frequency(double omega, double zeta, const fs::path& dir) {
   r.mean_roll = roll.mean * kDeg;
   r.steady = roll.steady;
   r.periods = roll.periods_used;
-  const auto& windows = roll.window_amplitudes;  // [0] is the last period
-  const auto spread_end =
-      windows.begin() + std::min<std::ptrdiff_t>(kSpreadPeriods, std::ssize(windows));
-  r.roll_low = *std::min_element(windows.begin(), spread_end) * kDeg / zeta;
-  r.roll_high = *std::max_element(windows.begin(), spread_end) * kDeg / zeta;
+  const double period = 2.0 * std::numbers::pi / omega, end = t.back();
+  const int slides = std::min(kSpreadPeriods, roll.windows_available) - 1;
+  for (int j = 0; j < std::max(slides, 1); ++j) {
+    const double from = std::max(end - (j + 2) * period, t.front());
+    const double a =
+        coupling::fit_harmonic_window(t, x[seakeeping::Roll], omega, from, end - j * period, true)
+            .amplitude *
+        kDeg / zeta;
+    r.roll_low = j == 0 ? a : std::min(r.roll_low, a);
+    r.roll_high = j == 0 ? a : std::max(r.roll_high, a);
+  }
   if (roll.windows_available >= kHalfPeriods) {
-    const double end = t.back();
     r.roll_half = coupling::half_frequency_amplitude(
                       t, x[seakeeping::Roll], omega,
                       end - kHalfPeriods * 2.0 * std::numbers::pi / omega, end) *
@@ -325,14 +346,13 @@ int cmd_rao(const std::vector<std::string>& argv) {
       if (!fs::exists(result)) continue;
       RaoRow r = read_result(result);
       if (r.end < scenario.end_time - 1e-6) continue;
-      // A result older than the band and the half-frequency roll has them from its record,
-      // refitted (in memory only).
-      if ((std::isnan(r.roll_low) || std::isnan(r.roll_half)) &&
-          fs::exists(out / folder_name(w) / "motions.csv")) {
-        const RaoRow refit = fit_frequency(w, 0.5 * scenario.waves.height, out / folder_name(w));
-        r.roll_low = refit.roll_low;
-        r.roll_high = refit.roll_high;
-        r.roll_half = refit.roll_half;
+      // A result of an older fit is refitted from its record, and its result.toml rewritten
+      // (by rank 0; every rank refits the same record alike).
+      if (r.fit < kFitVersion && fs::exists(out / folder_name(w) / "motions.csv")) {
+        const double end = r.end;
+        r = fit_frequency(w, 0.5 * scenario.waves.height, out / folder_name(w));
+        r.end = end;
+        if (ranks.rank() == 0) core::write_text_atomically(result, result_toml(r));
       }
       done[w] = r;
     }

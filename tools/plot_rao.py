@@ -27,7 +27,7 @@ def read(path, dof):
     if column is None or "omega" not in rows[0]:
         sys.exit(f"plot_rao: {path}: no 'omega' and '{dof}_*_per_m' columns")
     w = [float(r["omega"]) for r in rows]
-    band = None  # seaflood rao's one-period band of roll (roll_low/high_deg_per_m), if any
+    band = None  # seaflood rao's two-period band of roll (roll_low/high_deg_per_m), if any
     if dof == "roll" and "roll_low_deg_per_m" in rows[0] and "roll_high_deg_per_m" in rows[0]:
         band = [float(r["roll_low_deg_per_m"]) for r in rows], [float(r["roll_high_deg_per_m"]) for r in rows]
     return w, [float(r[column]) for r in rows], band
@@ -50,7 +50,7 @@ def main():
         # (a sweep of a few frequencies, e.g. a CFD one, shows its points)
         line, = ax.plot(w, r, marker="o", markersize=2.5 if len(w) > 8 else 6, label=label)
         if band is not None:
-            # The range of the one-period fits over the last periods: a bar where the
+            # The range of the two-period fits over the last periods: a bar where the
             # response has not settled (nan, from results older than the band, draws none).
             low, high = band
             ax.vlines(w, low, high, colors=line.get_color(), linewidth=1.0, alpha=0.6)

@@ -110,6 +110,48 @@ TEST(RollDecay, LinearOscillatorExact) {
   EXPECT_NEAR(d.restoring / (2.0e9 * wn * wn), 1.0, 2e-4);
 }
 
+TEST(RollDecay, DampingSplitsOverTheMomentsComponents) {
+  // A linear decay phi = mean + A e^{-zeta wn t} sin(wd t) and moments that are linear in phi
+  // and phi' (a restoring one, a damping one with an offset, one with both and a negative
+  // damping): each cycle's fit gives their B and K exactly. A quadratic damping -q |phi'| phi'
+  // gives the equivalent linear one of equal work per cycle, (8 / (3 pi)) q wd A (Himeno 1981
+  // Sec. 2), to the amplitude's change over the cycle (2 pi zeta, 6%; 2% allowed on the
+  // cycle's mean amplitude).
+  const double wn = 0.37, zeta = 0.01, wd = wn * std::sqrt(1.0 - zeta * zeta), mean = -0.05;
+  const double b1 = 3.0e6, b2 = -1.0e6, k1 = 2.0e8, k2 = 5.0e7, q = 4.0e8;
+  std::vector<double> t, phi, rate;
+  std::vector<std::vector<double>> m(4);
+  for (double tk = 0.0; tk <= 200.0; tk += 0.05) {
+    const double e = 0.03 * std::exp(-zeta * wn * tk);
+    const double x = e * std::sin(wd * tk);
+    const double v = e * (wd * std::cos(wd * tk) - zeta * wn * std::sin(wd * tk));
+    t.push_back(tk);
+    phi.push_back(mean + x);
+    rate.push_back(v);
+    m[0].push_back(-k1 * x);
+    m[1].push_back(-b1 * v + 1.0e5);
+    m[2].push_back(-k2 * x - b2 * v);
+    m[3].push_back(-q * std::abs(v) * v);
+  }
+  const auto cycles = roll_damping_by_component(t, phi, rate, m, mean);
+  ASSERT_GE(cycles.size(), 10u);
+  for (const auto& c : cycles) {
+    EXPECT_NEAR(c.damping[0], 0.0, 1e-9 * k1);
+    EXPECT_NEAR(c.restoring[0], k1, 1e-9 * k1);
+    EXPECT_NEAR(c.damping[1], b1, 1e-9 * b1);
+    EXPECT_NEAR(c.restoring[1], 0.0, 1e-9 * k1);
+    EXPECT_NEAR(c.damping[2], b2, 1e-9 * b1);
+    EXPECT_NEAR(c.restoring[2], k2, 1e-9 * k1);
+    const double a_mid = 0.03 * std::exp(-zeta * wn * 0.5 * (c.t_start + c.t_end));
+    EXPECT_NEAR(c.damping[3], 8.0 / (3.0 * kPi) * q * wd * a_mid,
+                0.02 * 8.0 / (3.0 * kPi) * q * wd * a_mid);
+    EXPECT_NEAR(c.amplitude, a_mid, 2.0 * kPi * zeta * a_mid);
+    EXPECT_NEAR(c.t_end - c.t_start, 2.0 * kPi / wd, 0.051);
+  }
+  EXPECT_THROW(roll_damping_by_component(t, phi, {rate.begin(), rate.end() - 1}, m, mean),
+               std::invalid_argument);
+}
+
 TEST(RollDecay, LinearPlusQuadraticDamping) {
   // zeta = 0.02, q = 0.4 / rad from 0.25 rad (14 deg): at the first half-cycle the
   // quadratic part is about (4 / 3 pi) q phi_a = 0.04, twice the linear part.
@@ -285,6 +327,28 @@ TEST(HarmonicFit, FindsTheResponseAtHalfTheFrequency) {
   const double three = end - 3.0 * 2.0 * kPi / w;
   EXPECT_GT(std::abs(fit_harmonic_window(t, x, w, three, end).amplitude - 0.7), 0.05);
   EXPECT_THROW(half_frequency_amplitude(t, x, w, end - 0.2, end), std::invalid_argument);
+  // Fitted jointly with w / 2, the same 3 periods give the response at w exactly.
+  const HarmonicFit joint = fit_harmonic_window(t, x, w, three, end, true);
+  EXPECT_TRUE(joint.with_half_frequency);
+  EXPECT_NEAR(joint.amplitude, 0.7, 1e-9);
+  EXPECT_NEAR(joint.phase, 0.4, 1e-9);
+  EXPECT_NEAR(joint.mean, -3.2, 1e-9);
+  EXPECT_NEAR(joint.half_amplitude, 2.5, 1e-9);
+  // Under two periods the joint fit is not made (the pairs are nearly dependent there).
+  EXPECT_FALSE(
+      fit_harmonic_window(t, x, w, end - 1.9 * 2.0 * kPi / w, end, true).with_half_frequency);
+  // fit_harmonic with the option: the windows' test still sees the w / 2 response (not
+  // steady), and its final fit over min_windows periods is the joint one.
+  HarmonicFitOptions options;
+  options.with_half_frequency = true;
+  const HarmonicFit f = fit_harmonic(t, x, w, options);
+  EXPECT_FALSE(f.steady);
+  EXPECT_EQ(f.periods_used, 3);
+  EXPECT_NEAR(f.amplitude, 0.7, 1e-9);
+  const HarmonicFit p = fit_harmonic(t, pure, w, options);
+  EXPECT_TRUE(p.steady);
+  EXPECT_NEAR(p.amplitude, 0.7, 1e-9);
+  EXPECT_NEAR(p.half_amplitude, 0.0, 1e-9);
 }
 
 TEST(HarmonicFit, ReportsTooShortRecordHonestly) {

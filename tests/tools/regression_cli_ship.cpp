@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/toml_reader.hpp"
 #include "tests/csv_table.hpp"
 #include "tests/scratch_dir.hpp"
 #include "tests/tools/cli_runner.hpp"
@@ -329,6 +330,23 @@ TEST(CliShip, DecayAnalysesARun) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("natural_frequency_rad_s = 0.4"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(d / "decay.toml"));
+  // The damping split over the roll moment's components (loads.csv): the intact ship in
+  // calm water is damped by its radiation (memory and Ikeda's viscous roll) alone; the
+  // hydrostatic moment on the instantaneous wetted surface is conservative, so its share of
+  // the energy lost per cycle must vanish: 2% allows the cycles' decay, which makes phi and
+  // phi' not quite orthogonal over a cycle (damping ratio ~0.02: a few per mille).
+  const auto v = seaflood::core::parse_toml_file(d / "decay.toml");
+  const seaflood::core::TomlTable toml(v, (d / "decay.toml").string());
+  const auto split = toml.optional_table("damping_by_component");
+  ASSERT_TRUE(split.has_value()) << r.output;
+  const double zeta = toml.number("damping_ratio");
+  EXPECT_GT(split->number("radiation_Nms_per_rad"), 0.0);
+  EXPECT_NEAR(split->number("radiation_damping_ratio"), zeta, 0.02 * zeta);
+  EXPECT_NEAR(split->number("hydrostatic_damping_ratio"), 0.0, 0.02 * zeta);
+  EXPECT_EQ(split->number("floodwater_damping_ratio"), 0.0);  // none
+  EXPECT_EQ(split->number("wave_excitation_damping_ratio"), 0.0);
+  const auto cycles = seaflood::test::read_csv_table(d / "decay_components.csv");
+  EXPECT_GE(cycles.rows.size(), 3u);
   EXPECT_EQ(run("decay " + fresh("seaflood-cli-no-run").string()).status, 2);
 }
 
@@ -364,23 +382,34 @@ TEST(CliShip, RaoSweepResumesWithoutRecomputingFinishedFrequencies) {
   EXPECT_GT(low, 0.0);
   EXPECT_LE(low, table.at(1, "roll_deg_per_m"));
   EXPECT_GE(high, table.at(1, "roll_deg_per_m"));
-  // A result written before the band was recorded (no roll_low/high keys) still resumes,
-  // its band refitted from its motions.csv (the result itself left as it is).
+  // A result of an older fit (no `fit` key, no band, no end_s, a roll fitted at omega alone:
+  // here spoiled to 99) still resumes, refitted whole from its motions.csv, and its
+  // result.toml is written again as the fit of today writes it (without end_s: it counts as
+  // finished at any time.end).
+  std::string expected;
   {
     std::istringstream in(row05);
     std::string older;
     for (std::string l; std::getline(in, l);) {
-      if (l.rfind("roll_low", 0) != 0 && l.rfind("roll_high", 0) != 0) older += l + "\n";
+      if (l.rfind("end_s", 0) != 0) expected += l + "\n";
+      if (l.rfind("roll_low", 0) == 0 || l.rfind("roll_high", 0) == 0 || l.rfind("fit", 0) == 0 ||
+          l.rfind("end_s", 0) == 0) {
+        continue;
+      }
+      older +=
+          (l.rfind("roll_deg_per_m", 0) == 0 ? std::string("roll_deg_per_m = 99.0") : l) + "\n";
     }
+    ASSERT_NE(older, row05);
     std::ofstream(d / "omega_0.5000" / "result.toml") << older;
   }
   r = run(sweep);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("resuming: 2 frequencies already done"), std::string::npos) << r.output;
   const auto again = seaflood::test::read_csv_table(d / "rao.csv");
+  EXPECT_NEAR(again.at(0, "roll_deg_per_m"), table.at(0, "roll_deg_per_m"), 1e-6);
   EXPECT_NEAR(again.at(0, "roll_low_deg_per_m"), table.at(0, "roll_low_deg_per_m"), 1e-6);
   EXPECT_NEAR(again.at(0, "roll_high_deg_per_m"), table.at(0, "roll_high_deg_per_m"), 1e-6);
-  EXPECT_EQ(slurp(d / "omega_0.5000" / "result.toml").find("roll_low"), std::string::npos);
+  EXPECT_EQ(slurp(d / "omega_0.5000" / "result.toml"), expected);
   // Two sweeps side by side: the table and the RAO plot (python3 and matplotlib are
   // installed by tools/install-deps).
   const auto cmp = fresh("seaflood-cli-ship-rao-compare");
