@@ -32,7 +32,8 @@ const char* kUsage =
     "resolved.toml. Writes into --out:\n"
     "  compare.csv        one row per DIR: label, folder, kind; for a run its roll decay\n"
     "                     (mean heel in deg, natural frequency in rad/s, damping ratio) and\n"
-    "                     the standard deviation of each roll-moment component (N m); for a\n"
+    "                     the standard deviation of each roll-moment component (N m) and\n"
+    "                     each one's share of the damping ratio (as `seaflood decay`); for a\n"
     "                     sweep its highest roll RAO peak and the next one (rad/s, deg/m)\n"
     "  compare_rao.png    the roll RAOs of the sweeps, one curve each\n"
     "  compare_roll.png   the roll of the runs against time, one curve each\n"
@@ -50,6 +51,7 @@ struct Entry {
   // A run: its decay and the spread of its moment components.
   double mean_heel = std::nan(""), natural_frequency = std::nan(""), damping = std::nan("");
   std::vector<double> moment_spread = std::vector<double>(kMoments.size(), std::nan(""));
+  std::vector<double> damping_share = std::vector<double>(kMoments.size(), std::nan(""));
   // A sweep: its two highest local maxima of the roll RAO.
   double peak_omega = std::nan(""), peak = std::nan(""), second_omega = std::nan(""),
          second = std::nan("");
@@ -78,6 +80,8 @@ void analyse_run(Entry& e) {
     e.mean_heel = d.mean / kDeg;
     e.natural_frequency = d.natural_frequency;
     e.damping = d.damping_ratio;
+    if (fs::exists(e.dir / "loads.csv"))
+      e.damping_share = roll_damping_split_of(e.dir, d).damping_ratio;
   } catch (const core::InputError&) {
     throw;  // a motions.csv that cannot be read is an error, as before
   } catch (const std::exception&) {
@@ -159,6 +163,9 @@ int cmd_compare(const std::vector<std::string>& argv) {
   std::ostringstream table;
   table << "label,folder,kind,mean_heel_deg,natural_frequency_rad_s,damping_ratio";
   for (const auto& m : kMoments) table << ",std_" << m;
+  for (const auto& m : kMoments) {
+    table << ",damping_ratio_" << m.substr(5, m.size() - 8);  // roll_X_Nm -> X
+  }
   table << ",roll_peak_omega_rad_s,roll_peak_deg_per_m,second_peak_omega_rad_s,"
            "second_peak_deg_per_m\n";
   for (const auto& e : entries) {
@@ -166,6 +173,7 @@ int cmd_compare(const std::vector<std::string>& argv) {
           << (e.sweep ? "rao" : "run") << "," << cell(e.mean_heel) << ","
           << cell(e.natural_frequency) << "," << cell(e.damping);
     for (double s : e.moment_spread) table << "," << cell(e.sweep ? std::nan("") : s);
+    for (double z : e.damping_share) table << "," << cell(z);
     table << "," << cell(e.peak_omega) << "," << cell(e.peak) << "," << cell(e.second_omega) << ","
           << cell(e.second) << "\n";
   }
@@ -183,6 +191,10 @@ int cmd_compare(const std::vector<std::string>& argv) {
     } else if (std::isfinite(e.natural_frequency)) {
       std::cout << "roll decay: mean heel " << e.mean_heel << " deg, natural frequency "
                 << e.natural_frequency << " rad/s, damping ratio " << e.damping;
+      if (std::isfinite(e.damping_share[1])) {
+        std::cout << " (radiation with viscous " << e.damping_share[1] << ", floodwater "
+                  << e.damping_share[2] << ", hydrostatic " << e.damping_share[3] << ")";
+      }
     } else {
       std::cout << "(no roll decay to analyse)";
     }

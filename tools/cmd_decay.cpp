@@ -1,6 +1,5 @@
 // `seaflood decay DIR`: the natural roll frequency and damping of a roll-decay run
 // (motions.csv), by coupling::analyse_roll_decay (peaks, zero crossings, Himeno's fit).
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -9,7 +8,6 @@
 #include <sstream>
 
 #include "core/atomic_file.hpp"
-#include "core/input_error.hpp"
 #include "coupling/motion_analysis.hpp"
 #include "tools/cli_args.hpp"
 #include "tools/commands.hpp"
@@ -39,66 +37,34 @@ const char* kUsage =
     "  --min-amplitude DEG stop at the first extremum below this amplitude; default 0.05 deg\n";
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// The roll moment's components of a ship run's loads.csv, as ShipOutputs writes them.
-const char* const kComponents[] = {"wave_excitation", "radiation", "floodwater", "hydrostatic"};
-
-// The damping split over the components (coupling::roll_damping_by_component) for the cycles
-// inside the decay's analysed span: decay.toml's section, and DIR/decay_components.csv.
+// decay.toml's section of the damping split over the roll moment's components, and the
+// cycles into DIR/decay_components.csv.
 std::string damping_by_component(const fs::path& dir, const coupling::RollDecay& d) {
-  std::vector<std::string> names;
-  for (const char* c : kComponents) names.push_back(std::string("roll_") + c + "_Nm");
-  const auto loads = read_motion_columns(dir / "loads.csv", names);
-  const auto m = read_motion_columns(dir / "motions.csv", {"roll_deg", "roll_rate_deg_s"});
-  const std::size_t n = std::min(loads.t.size(), m.t.size());
-  std::vector<double> t(m.t.begin(), m.t.begin() + static_cast<std::ptrdiff_t>(n)), roll(n),
-      rate(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (std::abs(loads.t[i] - t[i]) > 1e-9 * std::max(1.0, std::abs(t[i]))) {
-      throw core::InputError((dir / "loads.csv").string(), static_cast<int>(i) + 2, "t",
-                             "its times differ from motions.csv's");
-    }
-    roll[i] = m.columns[0][i] * kDeg;
-    rate[i] = m.columns[1][i] * kDeg;
-  }
-  std::vector<std::vector<double>> moments;
-  for (const auto& c : loads.columns) moments.emplace_back(c.begin(), c.begin() + n);
-  const auto& used = d.extrema;
-  const double from = used[static_cast<std::size_t>(d.first_extremum)].t;
-  const double to = used[static_cast<std::size_t>(d.first_extremum + d.extrema_used - 1)].t;
-  std::vector<coupling::RollCycleDamping> cycles;
-  for (auto& c : coupling::roll_damping_by_component(t, roll, rate, moments, d.mean)) {
-    if (c.t_start >= from && c.t_end <= to) cycles.push_back(std::move(c));
-  }
+  const RollDampingSplit split = roll_damping_split_of(dir, d);
+  const auto& names = split.components;
   std::ostringstream csv;
   csv << std::setprecision(9) << "t_start,t_end,amplitude_deg";
-  for (const char* c : kComponents) csv << ",B_" << c << "_Nms_per_rad";
-  for (const char* c : kComponents) csv << ",K_" << c << "_Nm_per_rad";
+  for (const auto& c : names) csv << ",B_" << c << "_Nms_per_rad";
+  for (const auto& c : names) csv << ",K_" << c << "_Nm_per_rad";
   csv << "\n";
-  std::vector<double> mean_b(std::size(kComponents), 0.0);
-  for (const auto& c : cycles) {
+  for (const auto& c : split.cycles) {
     csv << c.t_start << "," << c.t_end << "," << c.amplitude / kDeg;
     for (double b : c.damping) csv << "," << b;
     for (double k : c.restoring) csv << "," << k;
     csv << "\n";
-    for (std::size_t j = 0; j < mean_b.size(); ++j) {
-      mean_b[j] += c.damping[j] / static_cast<double>(cycles.size());
-    }
   }
   core::write_text_atomically(dir / "decay_components.csv", csv.str());
   std::ostringstream r;
-  r << std::setprecision(6) << "\n[damping_by_component]   # mean over " << cycles.size()
+  r << std::setprecision(6) << "\n[damping_by_component]   # mean over " << split.cycles.size()
     << " whole roll cycles";
-  if (cycles.empty()) return r.str() + " (none inside the analysed span)\n";
-  r << ", " << cycles.front().t_start << "-" << cycles.back().t_end
+  if (split.cycles.empty()) return r.str() + " (none inside the analysed span)\n";
+  r << ", " << split.cycles.front().t_start << "-" << split.cycles.back().t_end
     << " s; B in N m s/rad (positive: dissipative)\n";
-  double total = 0.0;
-  for (double b : mean_b) total += b;
-  for (std::size_t j = 0; j < mean_b.size(); ++j) {
-    const double share = mean_b[j] / total;
-    r << kComponents[j] << "_Nms_per_rad = " << mean_b[j] << "\n"
-      << kComponents[j] << "_damping_ratio = " << share * d.damping_ratio << "   # "
-      << std::setprecision(3) << 100.0 * share << std::setprecision(6)
-      << "% of the damping ratio\n";
+  for (std::size_t j = 0; j < names.size(); ++j) {
+    r << names[j] << "_Nms_per_rad = " << split.mean_damping[j] << "\n"
+      << names[j] << "_damping_ratio = " << split.damping_ratio[j] << "   # "
+      << std::setprecision(3) << 100.0 * split.damping_ratio[j] / d.damping_ratio
+      << std::setprecision(6) << "% of the damping ratio\n";
   }
   return r.str();
 }

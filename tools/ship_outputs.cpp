@@ -1,6 +1,7 @@
 // CSV outputs of ship runs, and reading them back for the analyses.
 #include "tools/ship_outputs.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
@@ -119,6 +120,48 @@ coupling::RollDecay roll_decay_of(const std::filesystem::path& motions_csv, int 
   o.min_amplitude = min_amplitude_deg * rad_per_deg;
   o.hysteresis = 1e-3 * rad_per_deg;
   return coupling::analyse_roll_decay(m.t, roll, o);
+}
+
+RollDampingSplit roll_damping_split_of(const std::filesystem::path& dir,
+                                       const coupling::RollDecay& decay) {
+  RollDampingSplit split;
+  split.components = {"wave_excitation", "radiation", "floodwater", "hydrostatic"};
+  std::vector<std::string> names;
+  for (const auto& c : split.components) names.push_back("roll_" + c + "_Nm");
+  const auto loads = read_motion_columns(dir / "loads.csv", names);
+  const auto m = read_motion_columns(dir / "motions.csv", {"roll_deg", "roll_rate_deg_s"});
+  const std::size_t n = std::min(loads.t.size(), m.t.size());
+  std::vector<double> t(m.t.begin(), m.t.begin() + static_cast<std::ptrdiff_t>(n)), roll(n),
+      rate(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::abs(loads.t[i] - t[i]) > 1e-9 * std::max(1.0, std::abs(t[i]))) {
+      throw core::InputError((dir / "loads.csv").string(), static_cast<int>(i) + 2, "t",
+                             "its times differ from motions.csv's");
+    }
+    roll[i] = m.columns[0][i] / kDeg;
+    rate[i] = m.columns[1][i] / kDeg;
+  }
+  std::vector<std::vector<double>> moments;
+  for (const auto& c : loads.columns) moments.emplace_back(c.begin(), c.begin() + n);
+  const auto& used = decay.extrema;
+  const double from = used[static_cast<std::size_t>(decay.first_extremum)].t;
+  const double to = used[static_cast<std::size_t>(decay.first_extremum + decay.extrema_used - 1)].t;
+  for (auto& c : coupling::roll_damping_by_component(t, roll, rate, moments, decay.mean)) {
+    if (c.t_start >= from && c.t_end <= to) split.cycles.push_back(std::move(c));
+  }
+  split.mean_damping.assign(split.components.size(), 0.0);
+  for (const auto& c : split.cycles) {
+    for (std::size_t j = 0; j < c.damping.size(); ++j) {
+      split.mean_damping[j] += c.damping[j] / static_cast<double>(split.cycles.size());
+    }
+  }
+  double total = 0.0;
+  for (double b : split.mean_damping) total += b;
+  for (double b : split.mean_damping) {
+    split.damping_ratio.push_back(split.cycles.empty() ? std::nan("")
+                                                       : b / total * decay.damping_ratio);
+  }
+  return split;
 }
 
 std::string shell_quote(const std::string& s) {

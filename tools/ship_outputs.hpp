@@ -37,6 +37,19 @@ MotionSeries read_motion_columns(const std::filesystem::path& motions_csv,
 coupling::RollDecay roll_decay_of(const std::filesystem::path& motions_csv, int skip_extrema,
                                   double min_amplitude_deg);
 
+// The damping of a decay split over the roll moment's components of the run's loads.csv
+// (coupling::roll_damping_by_component), over the whole roll cycles inside the decay's
+// analysed span (its first to last extremum used). Throws core::InputError naming the file
+// when loads.csv cannot be read or its times are not those of motions.csv.
+struct RollDampingSplit {
+  std::vector<std::string> components;  // wave_excitation, radiation, floodwater, hydrostatic
+  std::vector<coupling::RollCycleDamping> cycles;
+  std::vector<double> mean_damping;   // N m s/rad, the mean B of each over the cycles
+  std::vector<double> damping_ratio;  // each one's share of the sum times the decay's ratio
+};
+RollDampingSplit roll_damping_split_of(const std::filesystem::path& dir,
+                                       const coupling::RollDecay& decay);
+
 // s in single quotes for the shell (a ' inside becomes '\'').
 std::string shell_quote(const std::string& s);
 

@@ -313,6 +313,19 @@ TEST(CliShip, CompareTabulatesIntactAgainstDamaged) {
   EXPECT_NEAR(std::stod(a[3]), 0.0, 0.1);              // upright
   EXPECT_NEAR(std::stod(b[3]), -3.2, 0.3);             // the flooded heel
   EXPECT_GT(std::stod(a[4]), std::stod(b[4]) + 0.05);  // intact rolls faster
+  // The damping ratio's shares: after the 4 standard deviations, wave excitation,
+  // radiation, floodwater, hydrostatic; they add up to the damping ratio (field 5), and the
+  // intact ship has no floodwater.
+  ASSERT_GE(a.size(), 14u);
+  ASSERT_GE(b.size(), 14u);
+  for (const auto* f : {&a, &b}) {
+    double sum = 0.0;
+    for (int k = 10; k < 14; ++k) sum += std::stod((*f)[static_cast<std::size_t>(k)]);
+    EXPECT_NEAR(sum, std::stod((*f)[5]), 1e-4 * std::stod((*f)[5]));
+    EXPECT_GT(std::stod((*f)[11]), 0.5 * std::stod((*f)[5]));  // mostly radiation + viscous
+  }
+  EXPECT_EQ(std::stod(a[12]), 0.0);
+  EXPECT_NE(header.find("damping_ratio_floodwater"), std::string::npos) << header;
   const auto bad = fresh("seaflood-cli-cmp-bad");
   r = run("compare " + intact.string() + " " + (intact / "nothing").string() + " --out " +
           bad.string());
