@@ -88,7 +88,7 @@ struct RaoRow {
   // The least and greatest roll amplitude (deg/m) of the two-period fits (joint with omega / 2,
   // sliding by one period) over the record's last kSpreadPeriods periods: how far an unsteady
   // (beating) response strays from the fit. (One-period fits at omega alone, before fit 2,
-  // took a parametric roll in: 5.3-8.1 deg/m about a 1.2 deg/m response.)
+  // took a parametric roll in: 5.3-8.1 deg/m about a 1.3 deg/m response.)
   double roll_low = std::numeric_limits<double>::quiet_NaN();
   double roll_high = std::numeric_limits<double>::quiet_NaN();
   // The roll at half the wave frequency (deg, not per metre: a parametric response is not
