@@ -101,8 +101,12 @@ int cmd_decay(const std::vector<std::string>& argv) {
   std::cout << r.str();
   core::write_text_atomically(dir / "decay.toml", r.str());
   if (plot) {
+    std::string components;
+    if (fs::exists(dir / "loads.csv")) {
+      components = " --components " + shell_quote((dir / "decay_components.csv").string());
+    }
     run_plot_script("plot_decay.py", shell_quote((dir / "motions.csv").string()) + " --out " +
-                                         shell_quote((dir / "decay.png").string()));
+                                         shell_quote((dir / "decay.png").string()) + components);
   }
   return 0;
 }

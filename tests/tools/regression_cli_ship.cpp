@@ -360,6 +360,10 @@ TEST(CliShip, DecayAnalysesARun) {
   EXPECT_EQ(split->number("wave_excitation_damping_ratio"), 0.0);
   const auto cycles = seaflood::test::read_csv_table(d / "decay_components.csv");
   EXPECT_GE(cycles.rows.size(), 3u);
+  // The plot, with its panel of the components (python3 and matplotlib: tools/install-deps).
+  r = run("decay " + d.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(d / "decay.png")) << r.output;
   EXPECT_EQ(run("decay " + fresh("seaflood-cli-no-run").string()).status, 2);
 }
 
