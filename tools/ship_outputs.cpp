@@ -144,6 +144,11 @@ RollDampingSplit roll_damping_split_of(const std::filesystem::path& dir,
   std::vector<std::vector<double>> moments;
   for (const auto& c : loads.columns) moments.emplace_back(c.begin(), c.begin() + n);
   const auto& used = decay.extrema;
+  if (decay.extrema_used < 2) {  // no span to analyse: no cycles, the ratios left unknown
+    split.mean_damping.assign(split.components.size(), std::nan(""));
+    split.damping_ratio.assign(split.components.size(), std::nan(""));
+    return split;
+  }
   const double from = used[static_cast<std::size_t>(decay.first_extremum)].t;
   const double to = used[static_cast<std::size_t>(decay.first_extremum + decay.extrema_used - 1)].t;
   for (auto& c : coupling::roll_damping_by_component(t, roll, rate, moments, decay.mean)) {
