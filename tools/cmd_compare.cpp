@@ -40,9 +40,14 @@ const char* kUsage =
     "  --no-plot          the table only (the plots need python3 with matplotlib)\n";
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// The roll-moment components of loads.csv (ship_outputs.hpp).
-const std::vector<std::string> kMoments = {"roll_wave_excitation_Nm", "roll_radiation_Nm",
-                                           "roll_floodwater_Nm", "roll_hydrostatic_Nm"};
+// The roll-moment columns of loads.csv, roll_<part>_Nm for each of kLoadParts
+// (ship_outputs.hpp), in its order: damping_share follows it.
+std::vector<std::string> roll_moment_columns() {
+  std::vector<std::string> c;
+  for (const char* part : kLoadParts) c.push_back(std::string("roll_") + part + "_Nm");
+  return c;
+}
+const std::vector<std::string> kMoments = roll_moment_columns();
 
 struct Entry {
   fs::path dir;
@@ -163,9 +168,7 @@ int cmd_compare(const std::vector<std::string>& argv) {
   std::ostringstream table;
   table << "label,folder,kind,mean_heel_deg,natural_frequency_rad_s,damping_ratio";
   for (const auto& m : kMoments) table << ",std_" << m;
-  for (const auto& m : kMoments) {
-    table << ",damping_ratio_" << m.substr(5, m.size() - 8);  // roll_X_Nm -> X
-  }
+  for (const char* part : kLoadParts) table << ",damping_ratio_" << part;
   table << ",roll_peak_omega_rad_s,roll_peak_deg_per_m,second_peak_omega_rad_s,"
            "second_peak_deg_per_m\n";
   for (const auto& e : entries) {

@@ -145,7 +145,7 @@ RaoRow read_result(const fs::path& file) {
   r.pitch_phase = t.number("pitch_phase_deg");
   r.steady = t.boolean_or("steady", false);
   r.periods = static_cast<int>(t.integer("periods_used"));
-  // (Results written before the band was recorded have none: nan, refitted on resuming.)
+  // (Results of an older fit may lack these: nan until refitted on resuming, kFitVersion.)
   r.roll_low = t.number_or("roll_low_deg_per_m", std::numeric_limits<double>::quiet_NaN());
   r.roll_high = t.number_or("roll_high_deg_per_m", std::numeric_limits<double>::quiet_NaN());
   r.roll_half = t.number_or("roll_half_frequency_deg", std::numeric_limits<double>::quiet_NaN());

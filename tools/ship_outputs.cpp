@@ -32,7 +32,7 @@ ShipOutputs::ShipOutputs(const std::filesystem::path& out,
   loads_ << "t";
   for (const char* dof : {"heave", "roll"}) {
     const char* unit = dof[0] == 'h' ? "_N" : "_Nm";
-    for (const char* part : {"wave_excitation", "radiation", "floodwater", "hydrostatic"}) {
+    for (const char* part : kLoadParts) {
       loads_ << "," << dof << "_" << part << unit;
     }
   }
@@ -125,7 +125,7 @@ coupling::RollDecay roll_decay_of(const std::filesystem::path& motions_csv, int 
 RollDampingSplit roll_damping_split_of(const std::filesystem::path& dir,
                                        const coupling::RollDecay& decay) {
   RollDampingSplit split;
-  split.components = {"wave_excitation", "radiation", "floodwater", "hydrostatic"};
+  split.components.assign(kLoadParts.begin(), kLoadParts.end());
   std::vector<std::string> names;
   for (const auto& c : split.components) names.push_back("roll_" + c + "_Nm");
   const auto loads = read_motion_columns(dir / "loads.csv", names);

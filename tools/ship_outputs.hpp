@@ -2,6 +2,7 @@
 // the samples arrive, so that a run that stops keeps every row before the stop.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -11,6 +12,11 @@
 #include "coupling/ship_motion.hpp"
 
 namespace seaflood::cli {
+
+// The parts of a load (coupling::LoadBreakdown) in loads.csv's order: its columns are
+// heave_<part>_N and roll_<part>_Nm for each.
+inline constexpr std::array<const char*, 4> kLoadParts = {"wave_excitation", "radiation",
+                                                          "floodwater", "hydrostatic"};
 
 class ShipOutputs {
  public:
@@ -42,7 +48,7 @@ coupling::RollDecay roll_decay_of(const std::filesystem::path& motions_csv, int 
 // analysed span (its first to last extremum used). Throws core::InputError naming the file
 // when loads.csv cannot be read or its times are not those of motions.csv.
 struct RollDampingSplit {
-  std::vector<std::string> components;  // wave_excitation, radiation, floodwater, hydrostatic
+  std::vector<std::string> components;  // kLoadParts
   std::vector<coupling::RollCycleDamping> cycles;
   std::vector<double> mean_damping;   // N m s/rad, the mean B of each over the cycles
   std::vector<double> damping_ratio;  // each one's share of the sum times the decay's ratio
