@@ -126,6 +126,13 @@ void CfdFloodwater::make_solver() {
           "cfd floodwater: forward speed needs the sea box to reach the domain's fore and aft "
           "sides, and it reaches neither");
     }
+    for (const auto& w : options_.wave.components) {
+      if (std::abs(std::cos(w.heading)) > 1e-9) {
+        throw std::invalid_argument(
+            "cfd floodwater: at forward speed the sea box's stream sides carry the uniform flow "
+            "but not the wave's velocity along x; built for beam seas (heading 90 or 270 deg)");
+      }
+    }
     c.boundaries.stream_velocity = {-options_.speed, 0.0, 0.0};
     c.boundaries.stream_ramp = options_.wave_ramp_time > 0.0 ? options_.wave_ramp_time : 10.0;
   }

@@ -274,7 +274,7 @@ double wave_pressure_head(const seakeeping::IncidentWave& wave, double ramp_time
   for (const auto& c : wave.components) {
     const double arg =
         c.wavenumber * (earth.x() * std::cos(c.heading) - earth.y() * std::sin(c.heading)) -
-        c.omega * t + c.phase;
+        wave.encounter_omega(c) * t + c.phase;  // (earth x is the advancing frame's)
     head += c.amplitude * std::exp(c.wavenumber * decay_z) * std::cos(arg);
   }
   return r * head;

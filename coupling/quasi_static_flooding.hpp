@@ -117,7 +117,9 @@ class QuasiStaticFloodwater final : public FloodwaterModel {
 // The pressure head (m) of the linear incident wave at the earth point `earth` and time t,
 // ramped as ShipMotionOptions::wave_ramp_time: sum of zeta_i e^{K_i min(Z, 0)} cos(K_i (X
 // cos b - Y sin b) - w_i t + s_i) (the Froude-Krylov pressure / (rho g) of wave_field.hpp,
-// not decayed above the calm surface); at Z = 0 the wave's elevation.
+// not decayed above the calm surface); at Z = 0 the wave's elevation. `earth` is in the
+// wave's frame (IncidentWave::frame_speed: the ship's, advancing), w_i its encounter
+// frequency.
 double wave_pressure_head(const seakeeping::IncidentWave& wave, double ramp_time, double t,
                           const Eigen::Vector3d& earth);
 

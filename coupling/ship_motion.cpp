@@ -11,6 +11,7 @@
 #include "coupling/database_condition.hpp"
 #include "coupling/restoring_load.hpp"
 #include "seakeeping/frequency_response.hpp"
+#include "seakeeping/strip_theory.hpp"
 
 namespace seaflood::coupling {
 
@@ -219,7 +220,9 @@ ShipMotion::ShipMotion(const seakeeping::Hull& hull, const seakeeping::HydroData
       }
       at += node.states;
     }
-    if (options_.diffraction) {
+    // (At forward speed the diffraction is solved at the encounter frequency instead, in
+    // set_up_speed(): the zero-speed database's is met at the wave's.)
+    if (options_.diffraction && options_.speed == 0.0) {
       for (const auto& c : wave_.components) {
         const std::size_t b = heading_index(db, c.heading);
         node.diffraction.push_back(diffraction_at(db.omegas, conds[i].diffraction[b], c.omega));
@@ -229,7 +232,8 @@ ShipMotion::ShipMotion(const seakeeping::Hull& hull, const seakeeping::HydroData
   }
   if (options_.diffraction) {
     for (const auto& c : wave_.components) {
-      diffraction_.push_back({c.amplitude, c.omega, c.phase, c.wavenumber, c.heading});
+      diffraction_.push_back(
+          {c.amplitude, wave_.encounter_omega(c), c.phase, c.wavenumber, c.heading});
     }
   }
   // Eq. D.26: generalised mass about O plus the infinite-frequency added mass (at the
@@ -305,23 +309,42 @@ void ShipMotion::set_up_speed() {
         "ShipMotion: forward speed is built with held coefficients only (not the database "
         "approach)");
   }
+  if (!wave_.components.empty() && std::abs(wave_.frame_speed - U) > 1e-9 * U) {
+    std::ostringstream m;
+    m << "ShipMotion: the wave is seen from a frame advancing at " << wave_.frame_speed
+      << " m/s, the ship at " << U << " m/s (IncidentWave::frame_speed)";
+    throw std::invalid_argument(m.str());
+  }
   for (const auto& c : wave_.components) {
-    if (std::abs(std::cos(c.heading)) > 1e-9) {
-      throw std::invalid_argument(
-          "ShipMotion: forward speed is built for beam seas only (heading 90 or 270 deg): "
-          "other headings need the wave at the encounter frequency and a database at speed");
+    if (!(wave_.encounter_omega(c) > 0.0)) {
+      std::ostringstream m;
+      m << "ShipMotion: the wave component of " << c.omega << " rad/s at heading "
+        << c.heading * 180.0 / std::numbers::pi << " deg is met at the encounter frequency "
+        << wave_.encounter_omega(c) << " rad/s at " << U
+        << " m/s: the ship overtakes it or keeps pace (following seas); strip theory at speed "
+           "needs a positive encounter frequency";
+      throw std::invalid_argument(m.str());
     }
   }
-  // Diffraction of pitch and yaw at speed (strip_excitation's w_j, Eq. D.21), from the
-  // zero-speed heave and sway diffraction at the encounter (= wave) frequency.
-  const std::complex<double> i1(0.0, 1.0);
-  for (ConditionNode& node : nodes_) {
-    for (std::size_t k = 0; k < node.diffraction.size(); ++k) {
-      auto& d = node.diffraction[k];
-      const double w = wave_.components[k].omega;
-      const std::complex<double> heave = d(Heave), sway = d(Sway);
-      d(Pitch) += i1 * U / w * heave;
-      d(Yaw) -= i1 * U / w * sway;
+  if (options_.diffraction && !wave_.components.empty()) {
+    // The diffraction at speed (STF 1970; thesis Eq. D.21 with its w_j speed terms for pitch
+    // and yaw): the sections at the held condition solved at each component's encounter
+    // frequency, the incident potential at its own wavenumber (strip_excitation), as the
+    // frequency domain does (frequency_response.cpp).
+    const double draft =
+        std::isnan(options_.condition_draft) ? hull_.draft : options_.condition_draft;
+    const auto sections = seakeeping::cut_sections(
+        hull_, seakeeping::SectionCondition{draft, options_.condition_heel});
+    seakeeping::BemOptions bem = options_.bem;
+    bem.rho = hull_.water_density;
+    bem.gravity = hull_.gravity;
+    const auto solvers = seakeeping::prepare_strips(sections, bem);
+    for (const auto& c : wave_.components) {
+      const double we = wave_.encounter_omega(c);
+      seakeeping::Vector5cd fk, diffraction;
+      seakeeping::strip_excitation(sections, seakeeping::solve_strips(solvers, we), we, c.omega,
+                                   c.heading, U, bem.rho, bem.gravity, fk, diffraction);
+      nodes_.front().diffraction.push_back(diffraction);
     }
   }
   const Matrix5d tv = speed_map_v(), tw = speed_map_w();
@@ -400,7 +423,8 @@ Vector5d ShipMotion::diffraction(double t, double sway, const Weights& wts) cons
     const auto& c = diffraction_[k];
     seakeeping::Vector5cd force = seakeeping::Vector5cd::Zero();
     for (int i = 0; i < wts.n; ++i) force += wts.w[i] * nodes_[wts.node[i]].diffraction[k];
-    // eta = a cos(K (X cos b - Y sin b) - w t + s): at (0, y) the phase w t - s + K y sin b.
+    // eta = a cos(K (X cos b - Y sin b) - w t + s): at (0, y) the phase w t - s + K y sin b
+    // (w the encounter frequency: X in the ship's advancing frame).
     const double shift = c.wavenumber * sway * std::sin(c.heading);
     sum += force * (c.amplitude * std::polar(1.0, c.omega * t - c.phase + shift));
   }

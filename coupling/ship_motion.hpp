@@ -71,18 +71,21 @@ namespace seaflood::coupling {
 // are the same fitted state-space model driven by the displacement (T_v x, and x) instead of
 // the velocity, and K(s)/s = (c a^-1)(s - a)^-1 b because K(0) = 0 (the fit's P(0) = 0), so
 // the integral needs no states of its own. Displacements are taken from the initial pose.
-// The diffraction of pitch and yaw gains the speed terms of Eq. D.21 (i U / w F_D,heave and
-// -i U / w F_D,sway). Built for beam seas (and calm water), where the encounter frequency is
-// the wave's and the zero-speed database's diffraction holds; other headings are refused
-// (they need the wave field at the encounter frequency and a database at speed). The Ikeda
+// The wave is seen from the advancing frame (IncidentWave::frame_speed): the exact-surface
+// Froude-Krylov load and the floodwater's sea meet each component at its encounter
+// frequency w_e = w - K U cos(heading), the radiation memory is frequency-free, and the
+// diffraction is solved at w_e by strip theory at the held condition (the sections at w_e,
+// the incident potential at K, the w_j speed terms of Eq. D.21 for pitch and yaw), as the
+// frequency domain's. A component met at w_e <= 0 (overtaken in following seas) is refused:
+// STF's strip theory at speed is written for w_e > 0. The Ikeda
 // damping takes the speed through IkedaInput::speed (its lift and eddy components). At
 // speed the yaw has the Munk moment's negative stiffness U^2 A22 and potential flow no
 // course stability: a free yaw needs a station-keeping yaw spring above it (refused
 // otherwise).
 //
 // Not done here (documented limits):
-// - Forward speed in beam seas only (above); held coefficients only (not the database
-//   approach).
+// - Forward speed with held coefficients only (not the database approach), at a positive
+//   encounter frequency.
 // - The diffraction force is that of the ship at its current horizontal position, at zero
 //   heel and angles (linear theory); with sway free it moves with the ship's drift.
 // - Station keeping (optional): a soft spring-damper on sway and yaw, like the soft mooring
@@ -153,9 +156,14 @@ struct ShipMotionOptions {
   // CVODE's difference quotients of the whole right-hand side; false only for checks. The
   // model and the solution are the same (to the solver's tolerance), only cheaper.
   bool analytic_jacobian = true;
-  // Forward speed U0 (m/s, >= 0; the header's "Forward speed"): beam seas or calm water,
-  // held coefficients.
+  // Forward speed U0 (m/s, >= 0; the header's "Forward speed"): any heading met at a
+  // positive encounter frequency, held coefficients. The wave must be given in the ship's
+  // advancing frame (IncidentWave::frame_speed = speed).
   double speed = 0.0;
+  // The section BEM (panels) for the diffraction at speed, solved here at the encounter
+  // frequencies (the database's is at zero speed); rho and g are the hull's. As the
+  // database's (DatabaseSpec::bem) for a consistent model.
+  seakeeping::BemOptions bem;
 };
 
 struct ShipMotionInitial {

@@ -46,9 +46,11 @@ double static_roll_moment(const ShipSetup& s, seakeeping::WaveLoads& loads, cons
 }  // namespace
 
 seakeeping::IncidentWave case_wave(const ShipScenario& sc, double gravity, double omega) {
-  return seakeeping::IncidentWave::regular(0.5 * sc.waves.height, omega,
-                                           sc.waves.heading_deg * kDeg, sc.waves.phase_deg * kDeg,
-                                           gravity);
+  auto wave =
+      seakeeping::IncidentWave::regular(0.5 * sc.waves.height, omega, sc.waves.heading_deg * kDeg,
+                                        sc.waves.phase_deg * kDeg, gravity);
+  wave.frame_speed = sc.speed;  // seen from the ship's advancing frame (encounter frequency)
+  return wave;
 }
 
 seakeeping::IncidentWave case_wave(const ShipScenario& sc, double gravity) {
@@ -65,7 +67,9 @@ seakeeping::IncidentWave case_wave(const ShipScenario& sc, double gravity) {
   o.heading = w.heading_deg * kDeg;
   o.seed = static_cast<std::uint64_t>(w.seed);
   o.gravity = gravity;
-  return seakeeping::irregular_sea(spectrum, o);
+  auto wave = seakeeping::irregular_sea(spectrum, o);
+  wave.frame_speed = sc.speed;
+  return wave;
 }
 
 namespace {
@@ -486,13 +490,14 @@ ShipSimulation::ShipSimulation(const ShipSetup& setup, const seakeeping::Inciden
   o.station_keeping_period = sc.station_keeping_period;
   o.station_keeping_damping = sc.station_keeping_damping;
   o.speed = sc.speed;
+  o.bem.body_panels = sc.panels;  // (the database's, prepare_ship)
   o.ode.rel_tol = sc.rel_tol;
   o.ode.abs_tol = sc.abs_tol;
   if (sc.viscous_roll == "ikeda") {
     o.viscous.kind = ViscousRollDampingOptions::Kind::ikeda;
     o.viscous.omega = sc.ikeda_omega ? *sc.ikeda_omega
                       : sc.waves.type == "regular" && !wave.components.empty()
-                          ? wave.components.front().omega
+                          ? wave.encounter_omega(wave.components.front())
                           : setup.natural_roll_omega;
     o.viscous.amplitude_rad = sc.ikeda_amplitude_deg * kDeg;
     o.viscous.ikeda.draft = setup.equilibrium.draft;

@@ -44,7 +44,8 @@ ShipSetup prepare_ship(const ShipScenario& scenario,
                        const std::function<void(const std::string&)>& log = {});
 
 // The incident wave of the case, or a regular wave of the case's height and heading at
-// omega (RAO sweeps).
+// omega (RAO sweeps), as seen from the ship's frame advancing at the case's forward speed
+// (IncidentWave::frame_speed): each component passes the ship at its encounter frequency.
 seakeeping::IncidentWave case_wave(const ShipScenario& scenario, double gravity);
 seakeeping::IncidentWave case_wave(const ShipScenario& scenario, double gravity, double omega);
 

@@ -11,6 +11,7 @@
 #include "core/number_list.hpp"
 #include "core/toml_override.hpp"
 #include "core/toml_reader.hpp"
+#include "seakeeping/strip_theory.hpp"
 
 namespace seaflood::coupling {
 
@@ -213,13 +214,32 @@ ShipScenario read_ship_scenario(const std::filesystem::path& file,
     s.speed = m->number_or("speed_m_s", 0.0);
     if (!(s.speed >= 0.0) || !std::isfinite(s.speed)) m->fail("speed_m_s", "a speed >= 0 m/s");
     if (s.speed > 0.0) {
-      if (s.waves.type != "none" && std::abs(std::cos(s.waves.heading_deg * kDeg)) > 1e-9) {
-        m->fail("speed_m_s",
-                "forward speed is built for beam seas only (waves.heading_deg 90 or 270); "
-                "other headings need the wave at the encounter frequency and a database at speed");
+      // Strip theory at speed needs every wave met at a positive encounter frequency
+      // w - w^2 U cos(heading) / g; it is concave in w, so the band's ends bound it.
+      const double heading = s.waves.heading_deg * kDeg;
+      std::vector<double> ends;
+      if (s.waves.type == "regular") ends = {s.waves.omega};
+      if (s.waves.type == "jonswap" || s.waves.type == "ittc")
+        ends = {s.waves.omega_min, s.waves.omega_max};
+      for (double w : ends) {
+        const double we = seakeeping::encounter_frequency(w, s.speed, heading, 9.80665);
+        if (!(we > 0.0)) {
+          std::ostringstream e;
+          e << "at " << s.speed << " m/s the wave of " << w << " rad/s from " << s.waves.heading_deg
+            << " deg is met at the encounter frequency " << we
+            << " rad/s: the ship overtakes it (following seas); strip theory at speed needs a "
+               "positive encounter frequency";
+          m->fail("speed_m_s", e.str());
+        }
       }
       if (s.coefficients != "equilibrium") {
         m->fail("speed_m_s", "forward speed needs database.coefficients = \"equilibrium\"");
+      }
+      if (s.floodwater == "cfd" && s.waves.type != "none" && std::abs(std::cos(heading)) > 1e-9) {
+        m->fail("speed_m_s",
+                "the CFD floodwater at forward speed is built for beam seas (waves.heading_deg 90 "
+                "or 270) and calm water: its stream sides carry the uniform flow but not yet the "
+                "wave's own velocity along x (cfd_floodwater.hpp)");
       }
     }
     m->reject_unknown_keys();

@@ -272,7 +272,7 @@ Vector6d WaveLoads::compute(const ShipPose& pose, const IncidentWave& wave, doub
   for (const auto& c : wave.components) {
     if (c.amplitude == 0.0) continue;
     components_.push_back({c.amplitude, c.wavenumber, std::cos(c.heading), std::sin(c.heading),
-                           c.phase - c.omega * t});
+                           c.phase - wave.encounter_omega(c) * t});
     zeta_max += std::abs(c.amplitude);
   }
   const auto eta = [&](double X, double Y) {

@@ -105,8 +105,9 @@ std::vector<Hydrostatics> gz_curve(const Hull& hull, const std::vector<double>& 
 // ---- Buoyancy + Froude-Krylov load on the instantaneous wetted surface (Eqs. 6.19-6.21) --
 // Position of the ship-fixed frame (origin on the calm design waterline amidships, so
 // z_ship = z_body - hull.draft) in the earth frame of wave_field.hpp: the origin is at
-// (surge, sway, heave) (surge = the advance, e.g. U t, sets the encounter phase) and the
-// orientation is roll, pitch, yaw as above. All zero = floating at the design waterline.
+// (surge, sway, heave) and the orientation is roll, pitch, yaw as above. All zero = floating
+// at the design waterline. At forward speed the earth frame here is the one advancing with
+// the ship (IncidentWave::frame_speed carries the advance), so surge is an offset about it.
 struct ShipPose {
   double surge = 0.0, sway = 0.0, heave = 0.0;  // m
   double roll = 0.0, pitch = 0.0, yaw = 0.0;    // rad

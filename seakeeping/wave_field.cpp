@@ -11,12 +11,16 @@ IncidentWave IncidentWave::regular(double amplitude, double omega, double headin
   return w;
 }
 
+double IncidentWave::encounter_omega(const WaveComponent& c) const {
+  return c.omega - c.wavenumber * frame_speed * std::cos(c.heading);
+}
+
 double IncidentWave::elevation(double X, double Y, double t) const {
   double eta = 0.0;
   for (const auto& c : components) {
     eta +=
         c.amplitude * std::cos(c.wavenumber * (X * std::cos(c.heading) - Y * std::sin(c.heading)) -
-                               c.omega * t + c.phase);
+                               encounter_omega(c) * t + c.phase);
   }
   return eta;
 }

@@ -26,6 +26,16 @@ struct WaveComponent {
 
 struct IncidentWave {
   std::vector<WaveComponent> components;  // empty: calm water
+  // m/s: the frame the positions (X, Y) are given in advances along +X at this speed (a
+  // ship at forward speed U0: its frame's origin is at earth X = U0 t; thesis Sec. 6.1.3).
+  // The wave at frame (X, Y) is the earth's at (X + U0 t, Y), so each component is met at
+  // its encounter frequency, encounter_omega(); its wavenumber is unchanged.
+  double frame_speed = 0.0;
+
+  // omega - K U0 cos(heading): the frequency at which a component passes a fixed point of
+  // the advancing frame (head seas, 180 deg: omega + K U0). Its time phase in the frame is
+  // -encounter_omega(c) t + c.phase.
+  double encounter_omega(const WaveComponent& c) const;
 
   // A regular deep-water wave, K from the dispersion relation omega^2 = g K.
   static IncidentWave regular(double amplitude, double omega, double heading, double phase = 0.0,

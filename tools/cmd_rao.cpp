@@ -46,18 +46,20 @@ const char* kUsage =
     "wave frequency in LIST (rad/s, e.g. 0.3:1.1:0.05 or 0.4,0.48,0.6), N at a time (default:\n"
     "the number of cores), from one shared set-up (equilibrium, database, memory fit). Each\n"
     "frequency's run goes to DIR/omega_<w>/ (motions.csv, loads.csv, flooding.csv, result.toml).\n"
-    "The response is the harmonic fit at the wave frequency over whole periods at the end of\n"
-    "the record, once the amplitude of one-period windows stays within 1% of the last one's\n"
-    "for at least 3 periods (the `steady` column says whether that held; lengthen time.end if\n"
-    "not), fitted jointly with a response at half the wave frequency so that a parametric\n"
-    "roll does not leak into it (a result of an older fit is refitted on resuming).\n"
+    "The response is the harmonic fit at the wave frequency (at forward speed the frequency\n"
+    "the ship meets it at, omega_e) over whole periods at the end of the record, once the\n"
+    "amplitude of one-period windows stays within 1% of the last one's for at least 3 periods\n"
+    "(the `steady` column says whether that held; lengthen time.end if not), fitted jointly\n"
+    "with a response at half that frequency so that a parametric roll does not leak into it\n"
+    "(a result of an older fit is refitted on resuming).\n"
     "Writes DIR/rao.csv (omega rad/s, roll_deg_per_m, heave_m_per_m, sway_m_per_m,\n"
     "pitch_deg_per_m per metre of wave AMPLITUDE, mean_roll_deg, phases in deg relative to the\n"
     "wave elevation at the origin, steady, periods_used, and roll_low_deg_per_m and\n"
     "roll_high_deg_per_m: the least and greatest two-period roll fit (joint with omega/2)\n"
     "over the last 10 periods, the band an unsteady response strays over, and\n"
     "roll_half_frequency_deg: the roll at half the wave frequency over the last 4 periods,\n"
-    "in deg, a parametric resonance where it grows) after each frequency, and DIR/rao.png at\n"
+    "in deg, a parametric resonance where it grows, and omega_e_rad_s, the encounter frequency\n"
+    "in rad/s) after each frequency, and DIR/rao.png at\n"
     "the end (the band drawn as a bar).\n"
     "A stopped sweep resumes with the same command: finished frequencies are kept, and a CFD\n"
     "frequency continues from its folder's checkpoint.bin (every time.checkpoint_every s).\n"
@@ -81,6 +83,9 @@ constexpr int kFitVersion = 2;
 
 struct RaoRow {
   double omega = 0.0;
+  // rad/s, the encounter frequency the ship meets the wave at (omega at zero speed, and in
+  // beam seas): the fits' frequency, and omega / 2's.
+  double omega_e = 0.0;
   double roll = 0, heave = 0, sway = 0, pitch = 0, mean_roll = 0;
   double roll_phase = 0, heave_phase = 0, sway_phase = 0, pitch_phase = 0;
   bool steady = false;
@@ -108,7 +113,9 @@ std::string result_toml(const RaoRow& r) {
   std::ostringstream o;
   o << std::setprecision(17)  // (round-trips: rank 0 gathers rao.csv from these files)
     << "# RAO at one frequency (seaflood rao); per metre of wave amplitude\n"
-    << "omega = " << r.omega << "\nroll_deg_per_m = " << r.roll << "\nheave_m_per_m = " << r.heave
+    << "omega = " << r.omega << "\nomega_e = " << r.omega_e
+    << "   # rad/s, the encounter frequency: the responses' (omega at zero speed)"
+    << "\nroll_deg_per_m = " << r.roll << "\nheave_m_per_m = " << r.heave
     << "\nsway_m_per_m = " << r.sway << "\npitch_deg_per_m = " << r.pitch
     << "\nmean_roll_deg = " << r.mean_roll << "\nroll_phase_deg = " << r.roll_phase
     << "\nheave_phase_deg = " << r.heave_phase << "\nsway_phase_deg = " << r.sway_phase
@@ -134,6 +141,7 @@ RaoRow read_result(const fs::path& file) {
   const core::TomlTable t(v, file.string());
   RaoRow r;
   r.omega = t.number("omega");
+  r.omega_e = t.number_or("omega_e", r.omega);  // (older results: zero speed or beam seas)
   r.roll = t.number("roll_deg_per_m");
   r.heave = t.number("heave_m_per_m");
   r.sway = t.number("sway_m_per_m");
@@ -160,18 +168,26 @@ void write_rao_csv(const fs::path& file, const std::map<double, RaoRow>& rows) {
   o << std::setprecision(8)
     << "omega,roll_deg_per_m,heave_m_per_m,sway_m_per_m,pitch_deg_per_m,mean_roll_deg,"
        "roll_phase_deg,heave_phase_deg,sway_phase_deg,pitch_phase_deg,steady,periods_used,"
-       "roll_low_deg_per_m,roll_high_deg_per_m,roll_half_frequency_deg\n";
+       "roll_low_deg_per_m,roll_high_deg_per_m,roll_half_frequency_deg,omega_e_rad_s\n";
   for (const auto& [w, r] : rows) {
     o << r.omega << "," << r.roll << "," << r.heave << "," << r.sway << "," << r.pitch << ","
       << r.mean_roll << "," << r.roll_phase << "," << r.heave_phase << "," << r.sway_phase << ","
       << r.pitch_phase << "," << (r.steady ? 1 : 0) << "," << r.periods << "," << r.roll_low << ","
-      << r.roll_high << "," << r.roll_half << "\n";
+      << r.roll_high << "," << r.roll_half << "," << r.omega_e << "\n";
   }
   core::write_text_atomically(file, o.str());
 }
 
-// The fit of a frequency's record, DIR/motions.csv, per metre of wave amplitude zeta (m).
-RaoRow fit_frequency(double omega, double zeta, const fs::path& dir) {
+// The encounter frequency (rad/s) of the case's regular wave of omega: the one its responses
+// and wave record oscillate at in the ship's advancing frame (omega at zero speed).
+double encounter_omega_of(const coupling::ShipScenario& sc, double gravity, double omega) {
+  const auto wave = coupling::case_wave(sc, gravity, omega);
+  return wave.encounter_omega(wave.components.front());
+}
+
+// The fit of a frequency's record, DIR/motions.csv, per metre of wave amplitude zeta (m): the
+// wave of omega met at the encounter frequency omega_e, at which the responses are fitted.
+RaoRow fit_frequency(double omega_wave, double omega, double zeta, const fs::path& dir) {
   const auto m = read_motion_columns(dir / "motions.csv",
                                      {"sway", "heave", "roll_deg", "pitch_deg", "wave_m"});
   const std::vector<double>& t = m.t;
@@ -185,7 +201,8 @@ RaoRow fit_frequency(double omega, double zeta, const fs::path& dir) {
     for (double& v : x[static_cast<std::size_t>(dof)]) v /= kDeg;
   }
   RaoRow r;
-  r.omega = omega;
+  r.omega = omega_wave;
+  r.omega_e = omega;
   coupling::HarmonicFitOptions options;
   options.with_half_frequency = true;
   const auto roll = coupling::fit_harmonic(t, x[seakeeping::Roll], omega, options);
@@ -272,7 +289,8 @@ RaoRow run_frequency(const coupling::ShipSetup& setup, double omega, const fs::p
         }
       },
       cfd ? &checkpoint : nullptr);
-  RaoRow r = fit_frequency(omega, 0.5 * sc.waves.height, dir);
+  RaoRow r = fit_frequency(omega, wave.encounter_omega(wave.components.front()),
+                           0.5 * sc.waves.height, dir);
   r.end = sc.end_time;  // (the run reached it; the last sample may lie up to output_every before)
   core::write_text_atomically(dir / "result.toml", result_toml(r));
   return r;
@@ -317,11 +335,24 @@ int cmd_rao(const std::vector<std::string>& argv) {
   const auto setup = coupling::prepare_ship(scenario, say);
   const auto& dbw = setup.database.omegas;
   for (double w : omegas) {
-    if (w < dbw.front() - 1e-12 || w > dbw.back() + 1e-12) {
+    // (At speed the ship meets the wave at omega_e: the radiation's frequency, and the one
+    // strip theory at speed needs positive.)
+    const double we = encounter_omega_of(scenario, setup.hull.gravity, w);
+    if (!(we > 0.0)) {
       std::ostringstream m;
-      m << "the sweep needs " << w << " rad/s, outside the database's frequencies [" << dbw.front()
-        << ", " << dbw.back() << "] rad/s";
-      throw core::InputError(case_file.string(), 0, "database.omegas", m.str());
+      m << "the wave of " << w << " rad/s is met at the encounter frequency " << we << " rad/s at "
+        << scenario.speed << " m/s from " << scenario.waves.heading_deg
+        << " deg: the ship overtakes it; strip theory at speed needs it positive";
+      throw core::InputError(case_file.string(), 0, "motion.speed_m_s", m.str());
+    }
+    for (double f : {w, we}) {
+      if (f < dbw.front() - 1e-12 || f > dbw.back() + 1e-12) {
+        std::ostringstream m;
+        m << "the sweep needs " << f << " rad/s" << (f == w ? "" : " (the encounter frequency)")
+          << ", outside the database's frequencies [" << dbw.front() << ", " << dbw.back()
+          << "] rad/s";
+        throw core::InputError(case_file.string(), 0, "database.omegas", m.str());
+      }
     }
   }
   // A free yaw that the Munk moment makes unstable at speed would fail every frequency
@@ -350,7 +381,8 @@ int cmd_rao(const std::vector<std::string>& argv) {
       // (by rank 0; every rank refits the same record alike).
       if (r.fit < kFitVersion && fs::exists(out / folder_name(w) / "motions.csv")) {
         const double end = r.end;
-        r = fit_frequency(w, 0.5 * scenario.waves.height, out / folder_name(w));
+        r = fit_frequency(w, encounter_omega_of(scenario, setup.hull.gravity, w),
+                          0.5 * scenario.waves.height, out / folder_name(w));
         r.end = end;
         if (ranks.rank() == 0) core::write_text_atomically(result, result_toml(r));
       }

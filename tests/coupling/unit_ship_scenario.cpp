@@ -70,14 +70,25 @@ TEST(ShipScenario, BadEntriesNameTheKey) {
     const auto e = error_of({set});
     EXPECT_NE(e.find(key), std::string::npos) << set << ": " << e;
   }
-  // Forward speed: >= 0, and built for beam seas with held coefficients only.
+  // Forward speed: >= 0, with held coefficients only, and every wave met at a positive
+  // encounter frequency: in following seas at 5 m/s a wave above g / U = 1.96 rad/s is
+  // overtaken (regular), or the band's upper end is (irregular).
   for (const std::vector<std::string>& sets :
        {std::vector<std::string>{"motion.speed_m_s=-1"},
-        std::vector<std::string>{"motion.speed_m_s=5", "waves.heading_deg=0"},
+        std::vector<std::string>{"motion.speed_m_s=5", "waves.heading_deg=0",
+                                 "waves.omega_rad_s=2.2"},
+        std::vector<std::string>{"motion.speed_m_s=5", "waves.heading_deg=0",
+                                 "waves.type=\"jonswap\"", "waves.hs_m=3.0", "waves.tp_s=11.0"},
         std::vector<std::string>{"motion.speed_m_s=5",
                                  "database.coefficients=\"instantaneous\""}}) {
     const auto e = error_of(sets);
     EXPECT_NE(e.find("motion.speed_m_s"), std::string::npos) << sets.back() << ": " << e;
+  }
+  // Other headings met at a positive encounter frequency read (head, bow-quartering, and
+  // following seas slower than the wave).
+  for (const char* heading :
+       {"waves.heading_deg=180", "waves.heading_deg=135", "waves.heading_deg=0"}) {
+    EXPECT_EQ(error_of({"motion.speed_m_s=5", heading}), "") << heading;
   }
 }
 

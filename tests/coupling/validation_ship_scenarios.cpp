@@ -72,9 +72,12 @@ namespace {
 // The time-domain and frequency-domain RAOs of scenarios/prr1-like-intact-rao.toml at
 // H = 0.02 m and forward speed `speed` (m/s), frequency by frequency, two at a time: the
 // checks of the two tests below (their comments give the tolerances). With check_yaw the
-// yaw RAO is compared too (within 3%; at speed it carries the speed terms' coupling).
+// yaw RAO is compared too (within yaw_tolerance; at speed it carries the speed terms'
+// coupling), with check_pitch the pitch RAO (2%, as heave). The fits are at the encounter
+// frequency.
 void expect_raos_equal(const std::vector<double>& omegas, double speed, bool check_yaw,
-                       const std::vector<std::string>& more_sets = {}) {
+                       const std::vector<std::string>& more_sets = {}, bool check_pitch = false,
+                       double yaw_tolerance = 0.03) {
   std::vector<std::string> sets = {"waves.height_m=0.02", "time.end=1800", "time.output_every=0.2"};
   if (speed > 0.0) sets.push_back("motion.speed_m_s=" + std::to_string(speed));
   sets.insert(sets.end(), more_sets.begin(), more_sets.end());
@@ -97,28 +100,33 @@ void expect_raos_equal(const std::vector<double>& omegas, double speed, bool che
   }
   const auto fd = compute_raos(setup0.hull, omegas, ro);
   std::vector<HarmonicFit> roll(omegas.size()), heave(omegas.size()), yaw(omegas.size()),
-      eta(omegas.size());
+      pitch(omegas.size()), eta(omegas.size());
   std::mutex lock;
   auto run_one = [&](std::size_t i) {
     ShipSetup setup = setup0;  // own copy: the Ikeda amplitude is per frequency
     setup.scenario.ikeda_amplitude_deg = std::abs(fd[i].response(Roll)) * zeta / kDeg;
     const auto wave = case_wave(setup.scenario, setup.hull.gravity, omegas[i]);
     ShipSimulation sim(setup, wave);
-    std::vector<double> t, x4, x2, x6, e;
+    std::vector<double> t, x4, x2, x5, x6, e;
     sim.run([&](const ShipMotionSample& s) {
       t.push_back(s.t);
       x4.push_back(s.x(Roll));
       x2.push_back(s.x(Heave));
+      x5.push_back(s.x(Pitch));
       x6.push_back(s.x(Yaw));
-      e.push_back(wave.elevation(0.0, 0.0, s.t));
+      e.push_back(wave.elevation(0.0, 0.0, s.t));  // (in the ship's advancing frame)
     });
-    const auto r = fit_harmonic(t, x4, omegas[i]);
-    const auto h = fit_harmonic_window(t, x2, omegas[i], r.t_start, r.t_end);
-    const auto y = fit_harmonic_window(t, x6, omegas[i], r.t_start, r.t_end);
-    const auto w = fit_harmonic_window(t, e, omegas[i], r.t_start, r.t_end);
+    const double we = wave.encounter_omega(wave.components.front());
+    EXPECT_NEAR(we, fd[i].omega_e, 1e-12);
+    const auto r = fit_harmonic(t, x4, we);
+    const auto h = fit_harmonic_window(t, x2, we, r.t_start, r.t_end);
+    const auto p = fit_harmonic_window(t, x5, we, r.t_start, r.t_end);
+    const auto y = fit_harmonic_window(t, x6, we, r.t_start, r.t_end);
+    const auto w = fit_harmonic_window(t, e, we, r.t_start, r.t_end);
     std::lock_guard<std::mutex> g(lock);
     roll[i] = r;
     heave[i] = h;
+    pitch[i] = p;
     yaw[i] = y;
     eta[i] = w;
   };
@@ -145,22 +153,27 @@ void expect_raos_equal(const std::vector<double>& omegas, double speed, bool che
     const double r_td = roll[i].amplitude / zeta, r_fd = std::abs(fd[i].response(Roll));
     const double h_td = heave[i].amplitude / zeta, h_fd = std::abs(fd[i].response(Heave));
     const double y_td = yaw[i].amplitude / zeta, y_fd = std::abs(fd[i].response(Yaw));
+    const double p_td = pitch[i].amplitude / zeta, p_fd = std::abs(fd[i].response(Pitch));
     const double dphase =
         std::remainder(relative_phase(roll[i], eta[i]) - std::arg(fd[i].response(Roll)),
                        2.0 * std::numbers::pi) /
         kDeg;
     std::printf(
         "U %.1f m/s, w %.3f: roll %.4f against %.4f deg/m (%+.2f%%, phase %+.2f deg, steady "
-        "%d, %d periods); heave %.4f against %.4f m/m (%+.2f%%); yaw %.5f against %.5f deg/m "
-        "(%+.2f%%)\n",
+        "%d, %d periods); heave %.4f against %.4f m/m (%+.2f%%); pitch %.5f against %.5f deg/m "
+        "(%+.2f%%); yaw %.5f against %.5f deg/m (%+.2f%%); omega_e %.4f\n",
         speed, omegas[i], r_td / kDeg, r_fd / kDeg, 100.0 * (r_td / r_fd - 1.0), dphase,
         roll[i].steady ? 1 : 0, roll[i].periods_used, h_td, h_fd, 100.0 * (h_td / h_fd - 1.0),
-        y_td / kDeg, y_fd / kDeg, 100.0 * (y_td / y_fd - 1.0));
+        p_td / kDeg, p_fd / kDeg, 100.0 * (p_td / p_fd - 1.0), y_td / kDeg, y_fd / kDeg,
+        100.0 * (y_td / y_fd - 1.0), fd[i].omega_e);
     EXPECT_TRUE(roll[i].steady) << omegas[i];
     EXPECT_LT(std::abs(r_td - r_fd), std::max(0.02 * r_fd, 0.002 * peak)) << omegas[i];
     EXPECT_NEAR(h_td / h_fd, 1.0, 0.02) << omegas[i];
     if (check_yaw) {
-      EXPECT_NEAR(y_td / y_fd, 1.0, 0.03) << omegas[i];
+      EXPECT_NEAR(y_td / y_fd, 1.0, yaw_tolerance) << omegas[i];
+    }
+    if (check_pitch) {
+      EXPECT_NEAR(p_td / p_fd, 1.0, 0.02) << omegas[i];
     }
     if (r_fd > 0.05 * peak) {
       EXPECT_LT(std::abs(dphase), r_fd > 0.5 * peak ? 6.0 : 3.0) << omegas[i];
@@ -184,6 +197,24 @@ TEST(ShipScenarios, IntactRaoEqualsTheFrequencyDomainAtSmallAmplitude) {
 // one without the A(inf) terms by 10-52% (both checked).
 TEST(ShipScenarios, IntactRaoAtForwardSpeedEqualsTheFrequencyDomain) {
   expect_raos_equal({0.4, 0.483, 0.7}, 5.0, true, {"motion.station_keeping_period_s=30"});
+}
+
+// The same at 5 m/s in bow-quartering seas (heading 135 deg, from 45 deg off the port bow):
+// the ship meets each wave at its encounter frequency w + K U / sqrt(2) (0.458, 0.590 and
+// 0.877 rad/s here), which the exact-surface Froude-Krylov load takes from the wave seen in
+// the advancing frame (IncidentWave::frame_speed) and the diffraction from strip theory
+// solved at that frequency (ShipMotion, "Forward speed"); the frequency domain solves the
+// same at omega_e. Every mode is excited: roll, heave, pitch and yaw are compared, with the
+// tolerances above (pitch as heave) but yaw's, 5%: the two models integrate a moment arm x
+// along the hull differently (the exact-surface load takes the section forces linear between
+// the hull's 21 stations and integrates x F exactly, hydrostatics.hpp; strip theory applies
+// the trapezoidal rule to x F), and in oblique seas that moves the Froude-Krylov yaw moment
+// by 3.8-4.0% at these frequencies (measured at zero pose; in beam seas it is small). The
+// yaw agrees to 2.1-3.2%. Measured: roll +0.6 to +0.9%, heave within 0.5%, pitch within
+// 0.9%.
+TEST(ShipScenarios, IntactRaoAtForwardSpeedInBowQuarteringSeasEqualsTheFrequencyDomain) {
+  expect_raos_equal({0.4, 0.5, 0.7}, 5.0, true,
+                    {"motion.station_keeping_period_s=30", "waves.heading_deg=135"}, true, 0.05);
 }
 
 // At 5 m/s the Munk moment's negative yaw stiffness U0^2 A22 (2.0e8 N m/rad here) is

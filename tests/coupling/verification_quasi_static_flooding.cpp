@@ -410,3 +410,26 @@ TEST(QuasiStaticFlooding, BoxBargeFreeEndsAtFloodedEquilibrium) {
   EXPECT_NEAR(r.last.x(Roll), eq.x(Roll), 0.05 * deg);
   EXPECT_NEAR(r.last.x(Pitch), eq.x(Pitch), 0.05 * deg);
 }
+
+// At forward speed the sea at an opening is the wave seen from the ship's advancing frame
+// (case_wave sets IncidentWave::frame_speed to the case's speed): the Froude-Krylov head at a
+// frame point equals the earth's at the point advanced by U t, below and at the surface, so
+// the quasi-static openings and the CFD sea sides (the same function) meet each wave at its
+// encounter frequency. Identities, to rounding.
+TEST(QuasiStaticFlooding, TheSeaAtAnOpeningAtSpeedIsMetAtTheEncounterFrequency) {
+  const auto sc =
+      read_ship_scenario(fs::path(SEAFLOOD_SOURCE_DIR) / "scenarios/prr1-like-intact-rao.toml",
+                         {"motion.speed_m_s=4", "waves.heading_deg=180"});
+  const auto frame = case_wave(sc, kG, 0.6);
+  EXPECT_DOUBLE_EQ(frame.frame_speed, 4.0);
+  auto earth = frame;
+  earth.frame_speed = 0.0;
+  for (double t : {0.0, 7.3, 90.0}) {
+    for (const Eigen::Vector3d& p :
+         {Eigen::Vector3d(30.0, -12.0, -4.0), Eigen::Vector3d(-50.0, 12.0, 0.0)}) {
+      EXPECT_NEAR(wave_pressure_head(frame, 0.0, t, p),
+                  wave_pressure_head(earth, 0.0, t, p + Eigen::Vector3d(4.0 * t, 0.0, 0.0)), 1e-12)
+          << t;
+    }
+  }
+}

@@ -100,6 +100,10 @@ TEST(CliShip, BadShipCasesNameTheKeyAndWriteNothing) {
       {rao + " --set time.end=-1", "time.end"},
       // At 5 m/s the Munk moment overcomes the 200 s yaw spring (ShipMotion's refusal).
       {rao + " --set motion.speed_m_s=5.0", "motion.station_keeping_period_s"},
+      // The CFD's stream sides do not carry the wave's x velocity yet: beam seas only.
+      {kScen + "prr1-like-damaged-rao-cfd.toml --set motion.speed_m_s=5 --set "
+               "waves.heading_deg=180",
+       "motion.speed_m_s"},
       {kScen + "prr1-like-damaged-decay-cfd.toml --set 'floodwater.cfd.air=\"steam\"'",
        "floodwater.cfd.air"},
       {kScen + "prr1-like-damaged-decay-cfd.toml --set floodwater.cfd.air_courant=1.5",
@@ -439,6 +443,43 @@ TEST(CliShip, RaoSweepResumesWithoutRecomputingFinishedFrequencies) {
           fresh("seaflood-cli-ship-rao-bad").string());
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("database.omegas"), std::string::npos) << r.output;
+}
+
+// A sweep at 5 m/s in head seas: the ship meets the wave of 0.5 rad/s at 0.6275 rad/s, and
+// the sweep fits its record there (omega_e_rad_s). Its heave and pitch equal the frequency
+// domain's (`seaflood hydro rao`, the same hull, speed, heading and panels) within 3%: a
+// 200 s record of these well-damped modes (the time domain against the frequency domain in
+// tests/coupling agrees to 1-2% over 1800 s). A fit at 0.5 rad/s would find next to nothing.
+// In following seas the wave of 2.0 rad/s is overtaken (encounter frequency below zero):
+// refused up front by key, nothing written.
+TEST(CliShip, RaoSweepAtSpeedInHeadSeasFitsAtTheEncounterFrequency) {
+  const auto d = fresh("seaflood-cli-ship-rao-head");
+  const std::string rao = "rao " + kScen + "prr1-like-intact-rao.toml" + kSmallDb +
+                          " --set motion.speed_m_s=5 --set motion.station_keeping_period_s=30" +
+                          " --set time.end=200";
+  auto r = run(rao + " --set waves.heading_deg=180 --omegas 0.5 --out " + d.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto table = seaflood::test::read_csv_table(d / "rao.csv");
+  ASSERT_EQ(table.rows.size(), 1u);
+  const double we = 0.5 + 0.25 / 9.80665 * 5.0;
+  EXPECT_NEAR(table.at(0, "omega_e_rad_s"), we, 1e-7);  // (8 digits in rao.csv)
+  const fs::path fd = fresh("seaflood-cli-ship-rao-head-fd") / "fd.csv";
+  fs::create_directories(fd.parent_path());
+  r = run("hydro rao --hull " + std::string(SEAFLOOD_SOURCE_DIR) +
+          "/hulls/prr1-like/hull.toml --omegas 0.5 --heading-deg 180 --speed 5 --panels 16 "
+          "--wave-height 1.2 --out " +
+          fd.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto freq = seaflood::test::read_csv_table(fd);
+  EXPECT_NEAR(freq.at(0, "omega_e_rad_s"), we, 1e-7);
+  EXPECT_NEAR(table.at(0, "heave_m_per_m") / freq.at(0, "heave_m_per_m"), 1.0, 0.03);
+  EXPECT_NEAR(table.at(0, "pitch_deg_per_m") / freq.at(0, "pitch_deg_per_m"), 1.0, 0.03);
+  const auto bad = fresh("seaflood-cli-ship-rao-following");
+  r = run(rao + " --set waves.heading_deg=0 --omegas 0.5,2.0 --out " + bad.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("motion.speed_m_s"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(bad / "rao.csv"));
+  EXPECT_FALSE(fs::exists(bad / "resolved.toml"));
 }
 
 // `mpirun -np 2 seaflood rao` deals the frequencies over two ranks (one each, a third to
