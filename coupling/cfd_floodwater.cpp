@@ -126,14 +126,19 @@ void CfdFloodwater::make_solver() {
           "cfd floodwater: forward speed needs the sea box to reach the domain's fore and aft "
           "sides, and it reaches neither");
     }
-    for (const auto& w : options_.wave.components) {
-      if (std::abs(std::cos(w.heading)) > 1e-9) {
-        throw std::invalid_argument(
-            "cfd floodwater: at forward speed the sea box's stream sides carry the uniform flow "
-            "but not the wave's velocity along x; built for beam seas (heading 90 or 270 deg)");
-      }
-    }
     c.boundaries.stream_velocity = {-options_.speed, 0.0, 0.0};
+    if (!options_.wave.components.empty()) {
+      // The incident wave's own velocity on the stream sides, added to the stream (ship axes):
+      // along x it is not zero outside beam seas. At the point's earth position in the
+      // advancing frame (IncidentWave::frame_speed), ramped as the wave.
+      c.sea_wave_velocity = [this](const Eigen::Vector3d& x, double t) {
+        const ShipFrame frame(kinematics_at(t).x, options_.design_draft);
+        const Eigen::Vector3d e = frame.to_earth(x);
+        const auto u = options_.wave.velocity(e.x(), e.y(), e.z(), t);
+        return Eigen::Vector3d(wave_ramp_factor(options_.wave_ramp_time, t) *
+                               (frame.rotation.transpose() * Eigen::Vector3d(u[0], u[1], u[2])));
+      };
+    }
     c.boundaries.stream_ramp = options_.wave_ramp_time > 0.0 ? options_.wave_ramp_time : 10.0;
   }
   if (domain_.has_sea) {

@@ -235,12 +235,6 @@ ShipScenario read_ship_scenario(const std::filesystem::path& file,
       if (s.coefficients != "equilibrium") {
         m->fail("speed_m_s", "forward speed needs database.coefficients = \"equilibrium\"");
       }
-      if (s.floodwater == "cfd" && s.waves.type != "none" && std::abs(std::cos(heading)) > 1e-9) {
-        m->fail("speed_m_s",
-                "the CFD floodwater at forward speed is built for beam seas (waves.heading_deg 90 "
-                "or 270) and calm water: its stream sides carry the uniform flow but not yet the "
-                "wave's own velocity along x (cfd_floodwater.hpp)");
-      }
     }
     m->reject_unknown_keys();
   }

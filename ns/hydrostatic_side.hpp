@@ -49,6 +49,9 @@ using SeaLevel = std::function<double(double x, double y, double time)>;
 // takes it in proportion to the water of its row outside: a row in the air of a trough
 // (below Z = 0, above the surface) keeps the air's pressure.
 using SeaWavePressure = std::function<double(const Eigen::Vector3d& x, double time)>;
+// A wave's velocity (grid axes, m/s) at the point x of a stream side at time t
+// (NsCase::sea_wave_velocity).
+using SeaWaveVelocity = std::function<Eigen::Vector3d(const Eigen::Vector3d& x, double time)>;
 
 // The atmosphere's hydrostatic pressure at x (Pa): rho_a g . (x - x_top), x_top the centre of
 // the domain's top face, where the solver's datum p = 0 lies.

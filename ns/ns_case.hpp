@@ -69,6 +69,11 @@ struct NsCase {
   // With `sea`: the wave's pressure beyond the column to its level on the hydrostatic sides
   // (hydrostatic_side.hpp); empty: none (the long-wave limit).
   SeaWavePressure sea_wave_pressure;
+  // With `sea` and stream sides: the incident wave's own velocity (grid axes, m/s) at a point
+  // of a stream side under the sea's surface, added to the uniform stream there (a ship at
+  // forward speed in waves that are not beam seas: the wave's velocity along the stream is
+  // not zero). Empty: the stream alone.
+  SeaWaveVelocity sea_wave_velocity;
   TimeStepControl time_step;
   // Face values of the volume-fraction transport: CICSAM (thesis App. B.7) or HRIC.
   CicsamAdvection::FaceScheme vof_scheme = CicsamAdvection::FaceScheme::kCicsam;

@@ -74,7 +74,17 @@ Solver::Solver(NsCase ns_case)
     for_each_open_face(case_.grid, faces_, [&](const OpenFace& of) {
       if (of.kind == FaceKind::kOpen &&
           case_.boundaries.stream[side_index(of.axis, of.lower >= 0)]) {
-        stream_faces_.emplace_back(of.axis, of.face);
+        StreamFace f;
+        f.axis = of.axis;
+        f.face = of.face;
+        const RectilinearGrid& g = case_.grid;
+        for (int a = 0; a < 3; ++a) {
+          f.centre[a] = a == of.axis ? g.nodes(a)[of.ijk[a]] : g.centres(a)[of.ijk[a]];
+        }
+        const int k = of.axis == 2 ? std::min(of.ijk[2], g.cells(2) - 1) : of.ijk[2];
+        f.z_low = g.nodes(2)[k];
+        f.z_high = g.nodes(2)[k + 1];
+        stream_faces_.push_back(f);
       }
     });
   }
@@ -252,8 +262,16 @@ void Solver::impose_stream(std::array<Eigen::VectorXd, 3>& velocity, double t,
                            double factor) const {
   if (stream_faces_.empty()) return;
   const double u = factor * case_.boundaries.stream_factor(t);
-  for (const auto& [axis, face] : stream_faces_) {
-    velocity[axis][face] = u * case_.boundaries.stream_velocity[axis];
+  for (const StreamFace& f : stream_faces_) {
+    double v = u * case_.boundaries.stream_velocity[f.axis];
+    if (factor != 0.0 && case_.sea && case_.sea_wave_velocity) {
+      // The incident wave's own velocity where the face row is under the sea's surface, in
+      // proportion to the water of the row (a stream side faces still water to that level).
+      const double surface = case_.sea(f.centre.x(), f.centre.y(), t);
+      const double wet = std::clamp((surface - f.z_low) / (f.z_high - f.z_low), 0.0, 1.0);
+      if (wet > 0.0) v += factor * wet * case_.sea_wave_velocity(f.centre, t)[f.axis];
+    }
+    velocity[f.axis][f.face] = v;
   }
 }
 

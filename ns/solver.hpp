@@ -127,7 +127,14 @@ class Solver {
   std::array<Eigen::VectorXd, 3> passed_water_;
   AirTerms air_terms_;
   std::vector<VentPatch> vent_patches_;
-  std::vector<std::pair<int, int>> stream_faces_;  // (axis, face) of the stream sides
+  // The faces of the stream sides: axis, index, centre and the z extent of their row (the
+  // part below the sea's surface takes the wave's velocity, NsCase::sea_wave_velocity).
+  struct StreamFace {
+    int axis = 0, face = 0;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    double z_low = 0.0, z_high = 0.0;
+  };
+  std::vector<StreamFace> stream_faces_;
   double clipped_water_ = 0.0;
   double time_ = 0.0;
   double last_step_ = 0.0;

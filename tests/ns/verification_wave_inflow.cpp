@@ -170,5 +170,109 @@ TEST(WaveInflow, ATroughBelowACellRowStartsNoAirJet) {
   EXPECT_LT(fastest, 3.0);
 }
 
+// The same sea seen from a frame advancing at U = 1 m/s into the waves (a ship at forward
+// speed in head seas, thesis Sec. 6.1.6): the box's fore and aft sides are stream sides
+// carrying the uniform stream (-U, 0, 0) plus the wave's own velocity
+// (NsCase::sea_wave_velocity); a hydrostatic side along the stream (y = 0, the wave's
+// pressure on it: the sea box's outer side in a ship case) and the atmospheric top fix the
+// pressure and the level. The frame meets the wave at omega_e = omega + k U = 1.729 rad/s.
+// The first harmonic at omega_e of u and w mid-box, over eight encounter periods after the
+// ramp, against Airy's at the advanced position x + U t. Measured: u within 3.9% (2 m deep)
+// and 5.1% (6 m), w within 13.6% and 15.5%; with the uniform stream alone on those sides u
+// is off by 26-28% (the side along the stream brings some of the wave in) and w by 14-16%.
+// Limits: u 10% as at zero speed, and at least 0.2 without the wave's velocity. w is not
+// checked tighter than 20%: it carries a pattern along the box (-13% near both ends, +7 to
+// +13% mid-box, phases off by up to 10 deg) that is the same on 0.125 m cells and without
+// the side along the stream, grows with U (-5% at 0.5 m/s, 2% at rest, where u and w both
+// agree to 3%), and whose source was not found.
+struct StreamHarmonics {
+  std::complex<double> u, w, u_airy, w_airy;
+};
+
+StreamHarmonics run_stream(bool wave_velocity, double depth) {
+  constexpr double kU = 1.0, kWidth = 0.5;
+  NsCase c{
+      RectilinearGrid::uniform({0.0, 0.0, -kDepth}, {kLength, kWidth, kAir},
+                               {static_cast<int>(kLength / kCell), static_cast<int>(kWidth / kCell),
+                                static_cast<int>((kDepth + kAir) / kCell)})};
+  c.boundaries.kind.fill(BoundaryKind::kFreeSlipWall);
+  c.boundaries.set_stream(Side::kXMin, 0.0);
+  c.boundaries.set_stream(Side::kXMax, 0.0);
+  c.boundaries.set_hydrostatic(Side::kYMin, 0.0);
+  c.boundaries.kind[static_cast<int>(Side::kZMax)] = BoundaryKind::kAtmosphere;
+  c.boundaries.stream_velocity = {-kU, 0.0, 0.0};
+  c.boundaries.stream_ramp = kRamp;
+  c.gravity = {0.0, 0.0, -kG};
+  c.fluids.water_density = kRho;
+  c.initial_water = [](const Eigen::Vector3d& p) { return p.z() < 0.0 ? 1.0 : 0.0; };
+  // Airy's wave travelling toward -x, eta = a cos(k X + omega t), at earth X = x + U t.
+  const double k = Airy{}.k;
+  auto theta = [k](double x, double t) { return k * (x + kU * t) + kOmega * t; };
+  auto eta = [theta](double x, double t) { return ramp(t) * kAmplitude * std::cos(theta(x, t)); };
+  auto u = [k, theta](double x, double z, double t) {
+    return -ramp(t) * kAmplitude * kOmega * std::cosh(k * (z + kDepth)) / std::sinh(k * kDepth) *
+           std::cos(theta(x, t));
+  };
+  auto w = [k, theta](double x, double z, double t) {
+    return -ramp(t) * kAmplitude * kOmega * std::sinh(k * (z + kDepth)) / std::sinh(k * kDepth) *
+           std::sin(theta(x, t));
+  };
+  c.sea = [eta](double x, double, double t) { return eta(x, t); };
+  c.sea_wave_pressure = [k, eta](const Eigen::Vector3d& p, double t) {
+    if (p.z() >= 0.0) return 0.0;
+    return kRho * kG * eta(p.x(), t) *
+           (std::cosh(k * (p.z() + kDepth)) / std::cosh(k * kDepth) - 1.0);
+  };
+  if (wave_velocity) {
+    c.sea_wave_velocity = [u, w](const Eigen::Vector3d& p, double t) {
+      const double z = std::min(p.z(), 0.0);
+      return Eigen::Vector3d(u(p.x(), z, t), 0.0, w(p.x(), z, t));
+    };
+  }
+  c.time_step.courant_limit = 0.5;
+  c.time_step.max_step = kPeriod / 100.0;
+  Solver solver(std::move(c));
+  const RectilinearGrid& g = solver.grid();
+  const double we = kOmega + k * kU, period_e = 2.0 * kPi / we;
+  const double x = 0.5 * kLength;
+  const int i_face = static_cast<int>(std::lround(x / kCell));
+  const int i_cell = static_cast<int>(x / kCell);
+  const int k_cell = static_cast<int>((depth + kDepth) / kCell);
+  const int k_face = static_cast<int>(std::lround((depth + kDepth) / kCell));
+  StreamHarmonics h;
+  constexpr int kSamples = 40, kPeriods = 8;
+  for (int n = 1; n <= kSamples * kPeriods; ++n) {
+    const double t = kRamp + period_e + n * period_e / kSamples;
+    solver.advance_to(t);
+    const std::complex<double> weight = std::polar(2.0 / (kSamples * kPeriods), we * t);
+    const double xu = g.nodes(0)[i_face], zu = g.centres(2)[k_cell];
+    const double xw = g.centres(0)[i_cell], zw = g.nodes(2)[k_face];
+    h.u += weight * solver.fields().velocity[0][g.face_index(0, i_face, 0, k_cell)];
+    h.w += weight * solver.fields().velocity[2][g.face_index(2, i_cell, 0, k_face)];
+    h.u_airy += weight * u(xu, zu, t);
+    h.w_airy += weight * w(xw, zw, t);
+  }
+  return h;
+}
+
+TEST(WaveInflow, StreamSidesCarryTheWaveAtItsEncounterFrequency) {
+  for (double depth : {-2.0, -6.0}) {
+    const auto with = run_stream(true, depth);
+    const auto without = run_stream(false, depth);
+    const double u_ref = std::abs(with.u_airy), w_ref = std::abs(with.w_airy);
+    const double eu = std::abs(with.u - with.u_airy) / u_ref;
+    const double ew = std::abs(with.w - with.w_airy) / w_ref;
+    const double eu0 = std::abs(without.u - without.u_airy) / u_ref;
+    const double ew0 = std::abs(without.w - without.w_airy) / w_ref;
+    std::printf(
+        "stream 1 m/s, z = %.1f m: Airy |u| %.4f |w| %.4f m/s at omega_e; error with the wave's "
+        "velocity u %.3f w %.3f, with the stream alone u %.3f w %.3f\n",
+        depth, u_ref, w_ref, eu, ew, eu0, ew0);
+    EXPECT_LT(eu, 0.1) << depth;
+    EXPECT_LT(ew, 0.2) << depth;
+    EXPECT_GT(eu0, 0.2) << depth;
+  }
+}
+
 }  // namespace
 }  // namespace seaflood::ns

@@ -100,10 +100,6 @@ TEST(CliShip, BadShipCasesNameTheKeyAndWriteNothing) {
       {rao + " --set time.end=-1", "time.end"},
       // At 5 m/s the Munk moment overcomes the 200 s yaw spring (ShipMotion's refusal).
       {rao + " --set motion.speed_m_s=5.0", "motion.station_keeping_period_s"},
-      // The CFD's stream sides do not carry the wave's x velocity yet: beam seas only.
-      {kScen + "prr1-like-damaged-rao-cfd.toml --set motion.speed_m_s=5 --set "
-               "waves.heading_deg=180",
-       "motion.speed_m_s"},
       {kScen + "prr1-like-damaged-decay-cfd.toml --set 'floodwater.cfd.air=\"steam\"'",
        "floodwater.cfd.air"},
       {kScen + "prr1-like-damaged-decay-cfd.toml --set floodwater.cfd.air_courant=1.5",
