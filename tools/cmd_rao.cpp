@@ -49,7 +49,8 @@ const char* kUsage =
     "The response is the harmonic fit at the wave frequency (at forward speed the frequency\n"
     "the ship meets it at, omega_e) over whole periods at the end of the record, once the\n"
     "amplitude of one-period windows stays within 1% of the last one's for at least 3 periods\n"
-    "(the `steady` column says whether that held; lengthen time.end if not), fitted jointly\n"
+    "(the `steady` column says whether that held; lengthen time.end if not; judged on the\n"
+    "roll, or on the heave where the roll is below 0.001 deg/m), fitted jointly\n"
     "with a response at half that frequency so that a parametric roll does not leak into it\n"
     "(a result of an older fit is refitted on resuming).\n"
     "Writes DIR/rao.csv (omega rad/s, roll_deg_per_m, heave_m_per_m, sway_m_per_m,\n"
@@ -76,6 +77,9 @@ const char* kUsage =
 constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr int kSpreadPeriods = 10;  // the periods that roll_low and roll_high look over
 constexpr int kHalfPeriods = 4;     // two periods of omega / 2, for roll_half
+// deg per metre of wave amplitude: a roll below it is noise (head or following seas on a
+// symmetric ship), and the heave's record decides the window and `steady` instead.
+constexpr double kNegligibleRoll = 1e-3;
 // The fit's version in result.toml (`fit`): 2 fits the response at omega jointly with one at
 // omega / 2 (HarmonicFitOptions::with_half_frequency); a result of an older fit (none, 1) is
 // refitted from its motions.csv when the sweep resumes.
@@ -205,7 +209,17 @@ RaoRow fit_frequency(double omega_wave, double omega, double zeta, const fs::pat
   r.omega_e = omega;
   coupling::HarmonicFitOptions options;
   options.with_half_frequency = true;
-  const auto roll = coupling::fit_harmonic(t, x[seakeeping::Roll], omega, options);
+  // The window and the steadiness come from the roll, unless the roll is negligible (a
+  // symmetric ship in head or following seas rolls only by round-off): then from the heave.
+  auto roll = coupling::fit_harmonic(t, x[seakeeping::Roll], omega, options);
+  if (roll.amplitude * kDeg / zeta < kNegligibleRoll) {
+    const auto heave = coupling::fit_harmonic(t, x[seakeeping::Heave], omega, options);
+    roll.t_start = heave.t_start;
+    roll.t_end = heave.t_end;
+    roll.steady = heave.steady;
+    roll.periods_used = heave.periods_used;
+    roll.windows_available = heave.windows_available;
+  }
   const auto ref = coupling::fit_harmonic_window(t, eta, omega, roll.t_start, roll.t_end, true);
   auto fit = [&](int dof, double scale, double* amp, double* phase) {
     const auto f = coupling::fit_harmonic_window(t, x[static_cast<std::size_t>(dof)], omega,

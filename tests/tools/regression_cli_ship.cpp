@@ -442,12 +442,12 @@ TEST(CliShip, RaoSweepResumesWithoutRecomputingFinishedFrequencies) {
 }
 
 // A sweep at 5 m/s in head seas: the ship meets the wave of 0.5 rad/s at 0.6275 rad/s, and
-// the sweep fits its record there (omega_e_rad_s). Its heave and pitch equal the frequency
-// domain's (`seaflood hydro rao`, the same hull, speed, heading and panels) within 3%: a
-// 200 s record of these well-damped modes (the time domain against the frequency domain in
-// tests/coupling agrees to 1-2% over 1800 s). A fit at 0.5 rad/s would find next to nothing.
-// In following seas the wave of 2.0 rad/s is overtaken (encounter frequency below zero):
-// refused up front by key, nothing written.
+// the sweep fits its record there (omega_e_rad_s), judged steady on the heave (no roll). Its heave
+// and pitch equal the frequency domain's (`seaflood hydro rao`, the same hull, speed, heading and
+// panels) within 3%: a 200 s record of these well-damped modes (the time domain against the
+// frequency domain in tests/coupling agrees to 1-2% over 1800 s). A fit at 0.5 rad/s would find
+// next to nothing. In following seas the wave of 2.0 rad/s is overtaken (encounter frequency below
+// zero): refused up front by key, nothing written.
 TEST(CliShip, RaoSweepAtSpeedInHeadSeasFitsAtTheEncounterFrequency) {
   const auto d = fresh("seaflood-cli-ship-rao-head");
   const std::string rao = "rao " + kScen + "prr1-like-intact-rao.toml" + kSmallDb +
@@ -459,6 +459,10 @@ TEST(CliShip, RaoSweepAtSpeedInHeadSeasFitsAtTheEncounterFrequency) {
   ASSERT_EQ(table.rows.size(), 1u);
   const double we = 0.5 + 0.25 / 9.80665 * 5.0;
   EXPECT_NEAR(table.at(0, "omega_e_rad_s"), we, 1e-7);  // (8 digits in rao.csv)
+  // The symmetric ship does not roll in head seas (round-off, 3e-7 deg/m): the heave's
+  // record decides `steady`.
+  EXPECT_LT(table.at(0, "roll_deg_per_m"), 1e-3);
+  EXPECT_EQ(table.at(0, "steady"), 1.0);
   const fs::path fd = fresh("seaflood-cli-ship-rao-head-fd") / "fd.csv";
   fs::create_directories(fd.parent_path());
   r = run("hydro rao --hull " + std::string(SEAFLOOD_SOURCE_DIR) +
