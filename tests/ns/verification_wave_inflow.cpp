@@ -182,14 +182,12 @@ TEST(WaveInflow, ATroughBelowACellRowStartsNoAirJet) {
 // is off by 26-28% (the side along the stream brings some of the wave in) and w by 14-16%.
 // Limits: u 10% as at zero speed, and at least 0.2 without the wave's velocity. w is not
 // checked tighter than 20%: it carries a pattern along the box (-13% near both ends, +7 to
-// +13% mid-box, phases off by up to 10 deg) that is the same on 0.125 m cells and without
-// the side along the stream, grows with U (-5% at 0.5 m/s, 2% at rest, where u and w both
-// agree to 3%), and whose source was not found.
-struct StreamHarmonics {
-  std::complex<double> u, w, u_airy, w_airy;
-};
-
-StreamHarmonics run_stream(bool wave_velocity, double depth) {
+// +13% mid-box, phases off by up to 10 deg) that is the same on 0.125 m cells, without
+// the side along the stream and with steps of a 200th and 400th of the period (u's error
+// is first order in the step: 3.9, 2.0, 0.8% at 2 m; w's stays 12-14%), grows with U (-5%
+// at 0.5 m/s, 2% at rest, where u and w both agree to 3%), and whose source was not found.
+std::vector<Harmonics> run_stream(bool wave_velocity, const std::vector<double>& depths,
+                                  double steps_per_period) {
   constexpr double kU = 1.0, kWidth = 0.5;
   NsCase c{
       RectilinearGrid::uniform({0.0, 0.0, -kDepth}, {kLength, kWidth, kAir},
@@ -230,35 +228,41 @@ StreamHarmonics run_stream(bool wave_velocity, double depth) {
     };
   }
   c.time_step.courant_limit = 0.5;
-  c.time_step.max_step = kPeriod / 100.0;
+  c.time_step.max_step = kPeriod / steps_per_period;
   Solver solver(std::move(c));
   const RectilinearGrid& g = solver.grid();
   const double we = kOmega + k * kU, period_e = 2.0 * kPi / we;
   const double x = 0.5 * kLength;
   const int i_face = static_cast<int>(std::lround(x / kCell));
   const int i_cell = static_cast<int>(x / kCell);
-  const int k_cell = static_cast<int>((depth + kDepth) / kCell);
-  const int k_face = static_cast<int>(std::lround((depth + kDepth) / kCell));
-  StreamHarmonics h;
+  std::vector<Harmonics> h(depths.size());
   constexpr int kSamples = 40, kPeriods = 8;
   for (int n = 1; n <= kSamples * kPeriods; ++n) {
     const double t = kRamp + period_e + n * period_e / kSamples;
     solver.advance_to(t);
     const std::complex<double> weight = std::polar(2.0 / (kSamples * kPeriods), we * t);
-    const double xu = g.nodes(0)[i_face], zu = g.centres(2)[k_cell];
-    const double xw = g.centres(0)[i_cell], zw = g.nodes(2)[k_face];
-    h.u += weight * solver.fields().velocity[0][g.face_index(0, i_face, 0, k_cell)];
-    h.w += weight * solver.fields().velocity[2][g.face_index(2, i_cell, 0, k_face)];
-    h.u_airy += weight * u(xu, zu, t);
-    h.w_airy += weight * w(xw, zw, t);
+    for (std::size_t d = 0; d < depths.size(); ++d) {
+      const int k_cell = static_cast<int>((depths[d] + kDepth) / kCell);
+      const int k_face = static_cast<int>(std::lround((depths[d] + kDepth) / kCell));
+      const double xu = g.nodes(0)[i_face], zu = g.centres(2)[k_cell];
+      const double xw = g.centres(0)[i_cell], zw = g.nodes(2)[k_face];
+      h[d].u += weight * solver.fields().velocity[0][g.face_index(0, i_face, 0, k_cell)];
+      h[d].w += weight * solver.fields().velocity[2][g.face_index(2, i_cell, 0, k_face)];
+      h[d].u_airy += weight * u(xu, zu, t);
+      h[d].w_airy += weight * w(xw, zw, t);
+    }
   }
   return h;
 }
 
 TEST(WaveInflow, StreamSidesCarryTheWaveAtItsEncounterFrequency) {
-  for (double depth : {-2.0, -6.0}) {
-    const auto with = run_stream(true, depth);
-    const auto without = run_stream(false, depth);
+  const std::vector<double> depths = {-2.0, -6.0};
+  const auto withs = run_stream(true, depths, 100.0);
+  const auto withouts = run_stream(false, depths, 100.0);
+  for (std::size_t d = 0; d < depths.size(); ++d) {
+    const double depth = depths[d];
+    const auto& with = withs[d];
+    const auto& without = withouts[d];
     const double u_ref = std::abs(with.u_airy), w_ref = std::abs(with.w_airy);
     const double eu = std::abs(with.u - with.u_airy) / u_ref;
     const double ew = std::abs(with.w - with.w_airy) / w_ref;
