@@ -97,19 +97,23 @@ struct Harmonics {
   std::complex<double> u, w, u_airy, w_airy;
 };
 
-std::vector<Harmonics> run(bool wave_pressure, const std::vector<double>& depths) {
-  Solver solver(wave_box(wave_pressure));
+// Runs `solver` over `periods` periods of omega (from t_begin, 40 samples a period) and
+// accumulates those harmonics mid-box at each depth, with the reference velocities u_ref and
+// w_ref (callables of x, z, t).
+template <class U, class W>
+std::vector<Harmonics> mid_box_harmonics(Solver& solver, const std::vector<double>& depths,
+                                         double omega, double t_begin, int periods, U u_ref,
+                                         W w_ref) {
   const RectilinearGrid& g = solver.grid();
-  const double x = 0.5 * kLength;
+  const double x = 0.5 * kLength, period = 2.0 * kPi / omega;
   const int i_face = static_cast<int>(std::lround(x / kCell));
   const int i_cell = static_cast<int>(x / kCell);
-  const Airy airy;
   std::vector<Harmonics> h(depths.size());
-  constexpr int kSamples = 40, kPeriods = 4;
-  for (int n = 1; n <= kSamples * kPeriods; ++n) {
-    const double t = kRamp + kPeriod + n * kPeriod / kSamples;
+  constexpr int kSamples = 40;
+  for (int n = 1; n <= kSamples * periods; ++n) {
+    const double t = t_begin + n * period / kSamples;
     solver.advance_to(t);
-    const std::complex<double> weight = std::polar(2.0 / (kSamples * kPeriods), kOmega * t);
+    const std::complex<double> weight = std::polar(2.0 / (kSamples * periods), omega * t);
     for (std::size_t d = 0; d < depths.size(); ++d) {
       const int k_cell = static_cast<int>((depths[d] + kDepth) / kCell);
       const int k_face = static_cast<int>(std::lround((depths[d] + kDepth) / kCell));
@@ -117,11 +121,20 @@ std::vector<Harmonics> run(bool wave_pressure, const std::vector<double>& depths
       const double xw = g.centres(0)[i_cell], zw = g.nodes(2)[k_face];
       h[d].u += weight * solver.fields().velocity[0][g.face_index(0, i_face, 0, k_cell)];
       h[d].w += weight * solver.fields().velocity[2][g.face_index(2, i_cell, 0, k_face)];
-      h[d].u_airy += weight * airy.u(xu, zu, t);
-      h[d].w_airy += weight * airy.w(xw, zw, t);
+      h[d].u_airy += weight * u_ref(xu, zu, t);
+      h[d].w_airy += weight * w_ref(xw, zw, t);
     }
   }
   return h;
+}
+
+std::vector<Harmonics> run(bool wave_pressure, const std::vector<double>& depths) {
+  Solver solver(wave_box(wave_pressure));
+  const Airy airy;
+  return mid_box_harmonics(
+      solver, depths, kOmega, kRamp + kPeriod, 4,
+      [&airy](double x, double z, double t) { return airy.u(x, z, t); },
+      [&airy](double x, double z, double t) { return airy.w(x, z, t); });
 }
 
 // Mid-box at 2 m (Airy's decay cosh k(z + h) / sinh k h: 0.64 of the surface's) and 6 m
@@ -230,29 +243,8 @@ std::vector<Harmonics> run_stream(bool wave_velocity, const std::vector<double>&
   c.time_step.courant_limit = 0.5;
   c.time_step.max_step = kPeriod / steps_per_period;
   Solver solver(std::move(c));
-  const RectilinearGrid& g = solver.grid();
-  const double we = kOmega + k * kU, period_e = 2.0 * kPi / we;
-  const double x = 0.5 * kLength;
-  const int i_face = static_cast<int>(std::lround(x / kCell));
-  const int i_cell = static_cast<int>(x / kCell);
-  std::vector<Harmonics> h(depths.size());
-  constexpr int kSamples = 40, kPeriods = 8;
-  for (int n = 1; n <= kSamples * kPeriods; ++n) {
-    const double t = kRamp + period_e + n * period_e / kSamples;
-    solver.advance_to(t);
-    const std::complex<double> weight = std::polar(2.0 / (kSamples * kPeriods), we * t);
-    for (std::size_t d = 0; d < depths.size(); ++d) {
-      const int k_cell = static_cast<int>((depths[d] + kDepth) / kCell);
-      const int k_face = static_cast<int>(std::lround((depths[d] + kDepth) / kCell));
-      const double xu = g.nodes(0)[i_face], zu = g.centres(2)[k_cell];
-      const double xw = g.centres(0)[i_cell], zw = g.nodes(2)[k_face];
-      h[d].u += weight * solver.fields().velocity[0][g.face_index(0, i_face, 0, k_cell)];
-      h[d].w += weight * solver.fields().velocity[2][g.face_index(2, i_cell, 0, k_face)];
-      h[d].u_airy += weight * u(xu, zu, t);
-      h[d].w_airy += weight * w(xw, zw, t);
-    }
-  }
-  return h;
+  const double we = kOmega + k * kU;
+  return mid_box_harmonics(solver, depths, we, kRamp + 2.0 * kPi / we, 8, u, w);
 }
 
 TEST(WaveInflow, StreamSidesCarryTheWaveAtItsEncounterFrequency) {
