@@ -1,6 +1,7 @@
 // The 5-DOF Cummins equation (thesis Eq. D.26, C.5): right-hand side and integration.
 #include "coupling/ship_motion.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -162,6 +163,13 @@ ShipMotion::ShipMotion(const seakeeping::Hull& hull, const seakeeping::HydroData
       wave_loads_(hull, options_.wave_loads) {
   if (!(hull.mass.mass > 0.0))
     throw std::invalid_argument("ShipMotion: the ship's mass must be > 0");
+  if (!wave_.components.empty() &&
+      std::abs(wave_.frame_speed - options_.speed) > 1e-9 * std::max(1.0, options_.speed)) {
+    std::ostringstream m;
+    m << "ShipMotion: the wave is seen from a frame advancing at " << wave_.frame_speed
+      << " m/s, the ship at " << options_.speed << " m/s (IncidentWave::frame_speed)";
+    throw std::invalid_argument(m.str());
+  }
   rigid_mass_ = seakeeping::rigid_body_mass(hull);
   // The conditions whose coefficients are used: the one held condition, or (database
   // approach) every condition of the database, each with its own memory model.
@@ -308,12 +316,6 @@ void ShipMotion::set_up_speed() {
     throw std::invalid_argument(
         "ShipMotion: forward speed is built with held coefficients only (not the database "
         "approach)");
-  }
-  if (!wave_.components.empty() && std::abs(wave_.frame_speed - U) > 1e-9 * U) {
-    std::ostringstream m;
-    m << "ShipMotion: the wave is seen from a frame advancing at " << wave_.frame_speed
-      << " m/s, the ship at " << U << " m/s (IncidentWave::frame_speed)";
-    throw std::invalid_argument(m.str());
   }
   for (const auto& c : wave_.components) {
     if (!(wave_.encounter_omega(c) > 0.0)) {
