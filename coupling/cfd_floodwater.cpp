@@ -127,18 +127,10 @@ void CfdFloodwater::make_solver() {
           "sides, and it reaches neither");
     }
     c.boundaries.stream_velocity = {-options_.speed, 0.0, 0.0};
-    if (!options_.wave.components.empty()) {
-      // The incident wave's own velocity on the stream sides, added to the stream (ship axes):
-      // along x it is not zero outside beam seas. At the point's earth position in the
-      // advancing frame (IncidentWave::frame_speed), ramped as the wave.
-      c.sea_wave_velocity = [this](const Eigen::Vector3d& x, double t) {
-        const ShipFrame frame(kinematics_at(t).x, options_.design_draft);
-        const Eigen::Vector3d e = frame.to_earth(x);
-        const auto u = options_.wave.velocity(e.x(), e.y(), e.z(), t);
-        return Eigen::Vector3d(wave_ramp_factor(options_.wave_ramp_time, t) *
-                               (frame.rotation.transpose() * Eigen::Vector3d(u[0], u[1], u[2])));
-      };
-    }
+    // (The stream sides carry the stream alone, not also the wave's own velocity
+    // (ns::NsCase::sea_wave_velocity): with it the sea's surface rate came out 12-16% off
+    // in the boxes tried, against 2-4% with the stream alone, the hydrostatic side along the
+    // stream bringing the wave in; docs/validation/cfd-coupling.md, "Forward speed".)
     c.boundaries.stream_ramp = options_.wave_ramp_time > 0.0 ? options_.wave_ramp_time : 10.0;
   }
   if (domain_.has_sea) {

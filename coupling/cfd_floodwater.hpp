@@ -94,9 +94,10 @@ struct CfdFloodwaterOptions {
   // Forward speed U0 (m/s; thesis Sec. 6.1.6): the sea box's fore and aft sides (x, where
   // the sea reaches them) become stream sides carrying the incoming uniform flow (-U0, 0, 0)
   // in ship axes (x forward), ramped up over wave_ramp_time (10 s in calm water). The
-  // ship's oscillation is not added to it (as the thesis); the incident wave's own velocity
-  // is (ns::NsCase::sea_wave_velocity: along x it is zero only in beam seas). The sea meets
-  // the wave at its encounter frequency (IncidentWave::frame_speed).
+  // ship's oscillation is not added to it (as the thesis), nor the incident wave's own
+  // velocity along x (zero in beam seas; see make_solver for why it is left out in other
+  // headings). The sea's levels and pressures meet the wave at its encounter frequency
+  // (IncidentWave::frame_speed).
   double speed = 0.0;
 };
 

@@ -72,7 +72,8 @@ struct NsCase {
   // With `sea` and stream sides: the incident wave's own velocity (grid axes, m/s) at a point
   // of a stream side under the sea's surface, added to the uniform stream there (a ship at
   // forward speed in waves that are not beam seas: the wave's velocity along the stream is
-  // not zero). Empty: the stream alone.
+  // not zero). Empty: the stream alone. (The coupling leaves it empty: with it the sea's
+  // surface rate comes out 12-16% off, tests/ns/verification_wave_inflow.cpp.)
   SeaWaveVelocity sea_wave_velocity;
   TimeStepControl time_step;
   // Face values of the volume-fraction transport: CICSAM (thesis App. B.7) or HRIC.

@@ -1,6 +1,5 @@
 #include "seakeeping/wave_field.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 namespace seaflood::seakeeping {
@@ -24,20 +23,6 @@ double IncidentWave::elevation(double X, double Y, double t) const {
                                encounter_omega(c) * t + c.phase);
   }
   return eta;
-}
-
-std::array<double, 3> IncidentWave::velocity(double X, double Y, double Z, double t) const {
-  std::array<double, 3> u{0.0, 0.0, 0.0};
-  const double z = std::min(Z, 0.0);
-  for (const auto& c : components) {
-    const double cb = std::cos(c.heading), sb = std::sin(c.heading);
-    const double th = c.wavenumber * (X * cb - Y * sb) - encounter_omega(c) * t + c.phase;
-    const double s = c.amplitude * c.omega * std::exp(c.wavenumber * z);
-    u[0] += s * std::cos(th) * cb;
-    u[1] -= s * std::cos(th) * sb;
-    u[2] += s * std::sin(th);
-  }
-  return u;
 }
 
 }  // namespace seaflood::seakeeping

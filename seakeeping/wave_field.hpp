@@ -2,7 +2,6 @@
 // a sum for irregular seas (thesis Eqs. 6.20, 6.21), with their elevation and pressure.
 #pragma once
 
-#include <array>
 #include <vector>
 
 namespace seaflood::seakeeping {
@@ -44,13 +43,6 @@ struct IncidentWave {
 
   // Elevation eta(X, Y, t) of Eq. 6.21 (sum of the components).
   double elevation(double X, double Y, double t) const;
-
-  // The water's velocity (m/s, earth axes X, Y, Z) at (X, Y, Z): the gradient of Eq. 6.20's
-  // deep-water potential, a omega e^{K Z} (cos(th) cos b, -cos(th) sin b, sin(th)) per
-  // component with th its phase above; above Z = 0 taken at Z = 0 (not decayed, as the
-  // pressure). It is the earth-frame velocity at the true omega, also in an advancing frame
-  // (where the stream -U0 is added to it by whoever carries the frame).
-  std::array<double, 3> velocity(double X, double Y, double Z, double t) const;
 };
 
 // Deep-water dispersion: K = omega^2 / g.

@@ -192,13 +192,16 @@ TEST(WaveInflow, ATroughBelowACellRowStartsNoAirJet) {
 // The first harmonic at omega_e of u and w mid-box, over eight encounter periods after the
 // ramp, against Airy's at the advanced position x + U t. Measured: u within 3.9% (2 m deep)
 // and 5.1% (6 m), w within 13.6% and 15.5%; with the uniform stream alone on those sides u
-// is off by 26-28% (the side along the stream brings some of the wave in) and w by 14-16%.
-// Limits: u 10% as at zero speed, and at least 0.2 without the wave's velocity. w is not
-// checked tighter than 20%: it carries a pattern along the box (-13% near both ends, +7 to
-// +13% mid-box, phases off by up to 10 deg) that is the same on 0.125 m cells, without
-// the side along the stream and with steps of a 200th and 400th of the period (u's error
-// is first order in the step: 3.9, 2.0, 0.8% at 2 m; w's stays 12-14%), grows with U (-5%
-// at 0.5 m/s, 2% at rest, where u and w both agree to 3%), and whose source was not found.
+// is off by 26-28% (the side along the stream brings some of the wave in) and w by 4%.
+// Limits: u 10% as at zero speed, and at least 0.2 without the wave's velocity; w 20%.
+// w is the weak point: it carries a pattern along the box (-13% near both ends, +7 to +13%
+// mid-box, phases off by up to 10 deg) that is the same on 0.125 m cells, without the side
+// along the stream, with HRIC, and with steps of a 200th and a 400th of the period (u's
+// error is first order in the step: 3.9, 2.0, 0.8% at 2 m; w's stays 12-14%), grows with U
+// (-5% at 0.5 m/s, 2% at rest, where u and w agree to 3%), flips with the stream's
+// direction, and whose source was not found. With the stream alone w is better (4% here,
+// 2% in a 10 m box where u is then within 5-7%), which is why the coupling leaves the
+// wave's velocity off (coupling/cfd_floodwater.cpp; docs/validation/cfd-coupling.md).
 std::vector<Harmonics> run_stream(bool wave_velocity, const std::vector<double>& depths,
                                   double steps_per_period) {
   constexpr double kU = 1.0, kWidth = 0.5;

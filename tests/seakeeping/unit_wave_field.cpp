@@ -79,32 +79,3 @@ TEST(IncidentWave, WaveLoadsInTheAdvancingFrameEqualThoseAtTheAdvancedPose) {
     }
   }
 }
-
-// The water's velocity is the gradient of Eq. 6.20's deep-water potential: at the calm
-// surface its vertical part is the elevation's rate at a fixed earth point, its horizontal
-// part points along the heading with a omega cos(phase), it decays as e^{K Z} below (not
-// above Z = 0), and in an advancing frame it is the earth's at X + U t (not the frame's
-// relative velocity: the stream is the frame's to add). Derivatives by central differences
-// (step 1e-4 s: error ~1e-9 of the amplitude's rate).
-TEST(IncidentWave, VelocityIsThePotentialsGradient) {
-  const double w = 0.8, b = 120.0 * kDeg, a = 0.5, K = w * w / kG;
-  auto earth = sk::IncidentWave::regular(a, w, b, 0.3, kG);
-  auto frame = earth;
-  frame.frame_speed = 4.0;
-  for (double t : {0.0, 5.3, 61.0}) {
-    const double X = 12.0, Y = -7.0, h = 1e-4;
-    const auto u0 = earth.velocity(X, Y, 0.0, t);
-    const double deta = (earth.elevation(X, Y, t + h) - earth.elevation(X, Y, t - h)) / (2 * h);
-    EXPECT_NEAR(u0[2], deta, 1e-8) << t;
-    const double th = K * (X * std::cos(b) - Y * std::sin(b)) - w * t + 0.3;
-    EXPECT_NEAR(u0[0], a * w * std::cos(th) * std::cos(b), 1e-12);
-    EXPECT_NEAR(u0[1], -a * w * std::cos(th) * std::sin(b), 1e-12);
-    const auto deep = earth.velocity(X, Y, -10.0, t);
-    for (int j = 0; j < 3; ++j) EXPECT_NEAR(deep[j], u0[j] * std::exp(-10.0 * K), 1e-12);
-    const auto above = earth.velocity(X, Y, 0.4, t);
-    for (int j = 0; j < 3; ++j) EXPECT_DOUBLE_EQ(above[j], u0[j]);
-    const auto seen = frame.velocity(X, Y, -3.0, t);
-    const auto at = earth.velocity(X + 4.0 * t, Y, -3.0, t);
-    for (int j = 0; j < 3; ++j) EXPECT_NEAR(seen[j], at[j], 1e-12) << t;
-  }
-}
