@@ -260,15 +260,13 @@ std::vector<double> QuasiStaticFloodwater::state_scales() const {
   return scales;
 }
 
-double wave_ramp_factor(double ramp_time, double t) {
-  if (ramp_time <= 0.0 || t >= ramp_time) return 1.0;
-  return t <= 0.0 ? 0.0 : 0.5 * (1.0 - std::cos(std::numbers::pi * t / ramp_time));
-}
-
 double wave_pressure_head(const seakeeping::IncidentWave& wave, double ramp_time, double t,
                           const Eigen::Vector3d& earth) {
   if (wave.components.empty()) return 0.0;
-  const double r = wave_ramp_factor(ramp_time, t);
+  double r = 1.0;
+  if (ramp_time > 0.0 && t < ramp_time) {
+    r = t <= 0.0 ? 0.0 : 0.5 * (1.0 - std::cos(std::numbers::pi * t / ramp_time));
+  }
   // Each component decays as e^{K Z} below the calm surface, the same sea the hull's
   // buoyancy and Froude-Krylov load sees; above Z = 0 it is not decayed.
   const double decay_z = std::min(earth.z(), 0.0);

@@ -114,10 +114,6 @@ class QuasiStaticFloodwater final : public FloodwaterModel {
   std::vector<bool> full_;  // the modes: full (pressurised) or free surface
 };
 
-// The wave's ramp r(t) = (1 - cos(pi t / ramp_time)) / 2 over [0, ramp_time], 1 after (and
-// for ramp_time <= 0), as ShipMotionOptions::wave_ramp_time.
-double wave_ramp_factor(double ramp_time, double t);
-
 // The pressure head (m) of the linear incident wave at the earth point `earth` and time t,
 // ramped as ShipMotionOptions::wave_ramp_time: sum of zeta_i e^{K_i min(Z, 0)} cos(K_i (X
 // cos b - Y sin b) - w_i t + s_i) (the Froude-Krylov pressure / (rho g) of wave_field.hpp,

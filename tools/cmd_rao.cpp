@@ -211,19 +211,14 @@ RaoRow fit_frequency(double omega_wave, double omega, double zeta, const fs::pat
   options.with_half_frequency = true;
   // The window and the steadiness come from the roll, unless the roll is negligible (a
   // symmetric ship in head or following seas rolls only by round-off): then from the heave.
-  auto roll = coupling::fit_harmonic(t, x[seakeeping::Roll], omega, options);
-  if (roll.amplitude * kDeg / zeta < kNegligibleRoll) {
-    const auto heave = coupling::fit_harmonic(t, x[seakeeping::Heave], omega, options);
-    roll.t_start = heave.t_start;
-    roll.t_end = heave.t_end;
-    roll.steady = heave.steady;
-    roll.periods_used = heave.periods_used;
-    roll.windows_available = heave.windows_available;
-  }
-  const auto ref = coupling::fit_harmonic_window(t, eta, omega, roll.t_start, roll.t_end, true);
+  const auto roll = coupling::fit_harmonic(t, x[seakeeping::Roll], omega, options);
+  const auto window = roll.amplitude * kDeg / zeta < kNegligibleRoll
+                          ? coupling::fit_harmonic(t, x[seakeeping::Heave], omega, options)
+                          : roll;
+  const auto ref = coupling::fit_harmonic_window(t, eta, omega, window.t_start, window.t_end, true);
   auto fit = [&](int dof, double scale, double* amp, double* phase) {
     const auto f = coupling::fit_harmonic_window(t, x[static_cast<std::size_t>(dof)], omega,
-                                                 roll.t_start, roll.t_end, true);
+                                                 window.t_start, window.t_end, true);
     *amp = f.amplitude * scale / zeta;
     *phase = coupling::relative_phase(f, ref) * kDeg;
   };
@@ -232,10 +227,10 @@ RaoRow fit_frequency(double omega_wave, double omega, double zeta, const fs::pat
   fit(seakeeping::Sway, 1.0, &r.sway, &r.sway_phase);
   fit(seakeeping::Pitch, kDeg, &r.pitch, &r.pitch_phase);
   r.mean_roll = roll.mean * kDeg;
-  r.steady = roll.steady;
-  r.periods = roll.periods_used;
+  r.steady = window.steady;
+  r.periods = window.periods_used;
   const double period = 2.0 * std::numbers::pi / omega, end = t.back();
-  const int slides = std::min(kSpreadPeriods, roll.windows_available) - 1;
+  const int slides = std::min(kSpreadPeriods, window.windows_available) - 1;
   for (int j = 0; j < std::max(slides, 1); ++j) {
     const double from = std::max(end - (j + 2) * period, t.front());
     const double a =
@@ -245,7 +240,7 @@ RaoRow fit_frequency(double omega_wave, double omega, double zeta, const fs::pat
     r.roll_low = j == 0 ? a : std::min(r.roll_low, a);
     r.roll_high = j == 0 ? a : std::max(r.roll_high, a);
   }
-  if (roll.windows_available >= kHalfPeriods) {
+  if (window.windows_available >= kHalfPeriods) {
     r.roll_half = coupling::half_frequency_amplitude(
                       t, x[seakeeping::Roll], omega,
                       end - kHalfPeriods * 2.0 * std::numbers::pi / omega, end) *
