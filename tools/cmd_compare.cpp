@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <iostream>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -13,7 +14,9 @@
 #include "core/atomic_file.hpp"
 #include "core/input_error.hpp"
 #include "core/toml_reader.hpp"
+#include "coupling/floodwater_drive.hpp"
 #include "coupling/motion_analysis.hpp"
+#include "seakeeping/hull.hpp"
 #include "tools/cli_args.hpp"
 #include "tools/commands.hpp"
 #include "tools/ship_outputs.hpp"
@@ -35,6 +38,13 @@ const char* kUsage =
     "                     the standard deviation of each roll-moment component (N m) and\n"
     "                     each one's share of the damping ratio (as `seaflood decay`); for a\n"
     "                     sweep its highest roll RAO peak and the next one (rad/s, deg/m)\n"
+    "  compare_floodwater.csv  (sweeps with floodwater) per sweep and frequency what drives\n"
+    "                     the floodwater: the roll and the heel of the apparent gravity (roll\n"
+    "                     plus the lateral acceleration at the water over g; deg per metre of\n"
+    "                     wave amplitude), the floodwater's roll moment and its free surface's\n"
+    "                     part (beyond the same water frozen; N m per metre), that part per\n"
+    "                     degree of apparent heel and its phase to it (deg; 0 in the\n"
+    "                     quasi-static limit of a tank), over the fit's last periods\n"
     "  compare_rao.png    the roll RAOs of the sweeps, one curve each\n"
     "  compare_roll.png   the roll of the runs against time, one curve each\n"
     "  --no-plot          the table only (the plots need python3 with matplotlib)\n";
@@ -49,6 +59,11 @@ std::vector<std::string> roll_moment_columns() {
 }
 const std::vector<std::string> kMoments = roll_moment_columns();
 
+struct DriveRow {
+  double omega = 0.0, omega_e = 0.0;  // rad/s, the wave's and the fit's
+  coupling::FloodwaterDrive drive;
+};
+
 struct Entry {
   fs::path dir;
   std::string label;
@@ -60,6 +75,7 @@ struct Entry {
   // A sweep: its two highest local maxima of the roll RAO.
   double peak_omega = std::nan(""), peak = std::nan(""), second_omega = std::nan(""),
          second = std::nan("");
+  std::vector<DriveRow> drives;  // a sweep with floodwater: its drive per frequency
 };
 
 std::string title_of(const fs::path& dir) {
@@ -119,6 +135,110 @@ void analyse_sweep(Entry& e) {
   }
 }
 
+// The water of a record's window (t > start) as point masses, one per compartment at its
+// mean centroid (columns: mass_kg, yc_m, zc_m of each compartment in turn, ship axes), arms
+// from O (the design waterline, draft m above the baseline) turned into earth-aligned axes by
+// the window's mean heel (roll in rad). A compartment dry for part of the window counts as
+// empty then.
+coupling::FrozenWater frozen_water_of(const std::vector<double>& t, const std::vector<double>& roll,
+                                      const std::vector<std::vector<double>>& columns, double start,
+                                      double draft) {
+  double heel = 0.0;
+  int samples = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (!(t[k] > start)) continue;
+    heel += roll[k];
+    ++samples;
+  }
+  heel /= std::max(samples, 1);
+  coupling::FrozenWater f;
+  for (std::size_t p = 0; p + 2 < columns.size(); p += 3) {
+    double mass = 0.0, y = 0.0, z = 0.0;
+    int wet = 0;
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      if (!(t[k] > start) || !(columns[p][k] > 0.0)) continue;
+      mass += columns[p][k];
+      y += columns[p + 1][k];
+      z += columns[p + 2][k] - draft;
+      ++wet;
+    }
+    if (wet == 0) continue;
+    mass /= samples;
+    y /= wet;
+    z /= wet;
+    const double ry = y * std::cos(heel) - z * std::sin(heel);
+    const double rz = y * std::sin(heel) + z * std::cos(heel);
+    f.mass += mass;
+    f.first_y += mass * ry;
+    f.first_z += mass * rz;
+    f.second += mass * (ry * ry + rz * rz);
+  }
+  return f;
+}
+
+// The floodwater's drive at each frequency of a sweep whose runs have floodwater
+// (coupling/floodwater_drive.hpp), over the last periods_used periods of each record (the
+// RAO fit's), at the frequency of the fit (omega_e_rad_s where rao.csv has it).
+std::vector<DriveRow> analyse_drives(const fs::path& dir) {
+  const fs::path rao = dir / "rao.csv";
+  const auto header = read_csv_header(rao);
+  const bool has_e = std::find(header.begin(), header.end(), "omega_e_rad_s") != header.end();
+  const auto table =
+      read_motion_columns(rao, has_e ? std::vector<std::string>{"periods_used", "omega_e_rad_s"}
+                                     : std::vector<std::string>{"periods_used"});
+  std::vector<DriveRow> rows;
+  std::optional<seakeeping::Hull> hull;  // read when the first record with floodwater is met
+  for (std::size_t i = 0; i < table.t.size(); ++i) {
+    const fs::path f = dir / rao_frequency_folder(table.t[i]);
+    if (!fs::exists(f / "flooding.csv") || !fs::exists(f / "loads.csv")) continue;
+    if (!hull) {
+      const fs::path resolved = dir / "resolved.toml";
+      const toml::value parsed = core::parse_toml_file(resolved);
+      hull = seakeeping::read_hull(core::TomlTable(parsed, resolved.string()).string("hull"));
+    }
+    DriveRow row;
+    row.omega = table.t[i];
+    row.omega_e = has_e ? table.columns[1][i] : row.omega;
+    const auto m = read_motion_columns(f / "motions.csv", {"sway", "heave", "roll_deg", "wave_m"});
+    const auto l = read_motion_columns(f / "loads.csv", {"roll_floodwater_Nm"});
+    std::vector<std::string> parts;
+    for (const auto& c : read_csv_header(f / "flooding.csv")) {
+      const std::string suffix = ".mass_kg";
+      if (c.size() > suffix.size() &&
+          c.compare(c.size() - suffix.size(), suffix.size(), suffix) == 0)
+        parts.push_back(c.substr(0, c.size() - suffix.size()));
+    }
+    std::vector<std::string> names;
+    for (const auto& p : parts)
+      for (const char* q : {".mass_kg", ".yc_m", ".zc_m"}) names.push_back(p + q);
+    const auto w = read_motion_columns(f / "flooding.csv", names);
+    if (l.t.size() != m.t.size() || w.t.size() != m.t.size() || m.t.empty()) {
+      throw core::InputError((f / "loads.csv").string(), 0, "",
+                             "loads.csv, flooding.csv and motions.csv differ in their rows");
+    }
+    coupling::FloodwaterDriveRecord r;
+    r.t = m.t;
+    r.sway = m.columns[0];
+    r.heave = m.columns[1];
+    r.roll = m.columns[2];
+    for (double& x : r.roll) x *= kDeg;
+    r.wave = m.columns[3];
+    r.moment = l.columns[0];
+    const double end = m.t.back();
+    const double start = end - table.columns[0][i] * 2.0 * std::numbers::pi / row.omega_e;
+    r.frozen = frozen_water_of(r.t, r.roll, w.columns, start, hull->draft);
+    if (!(r.frozen.mass > 0.0)) continue;  // no water in the window
+    r.centroid_height = r.frozen.first_z / r.frozen.mass;
+    try {
+      row.drive = coupling::floodwater_drive(r, row.omega_e, start, end, hull->gravity);
+    } catch (const std::invalid_argument& e) {
+      throw core::InputError((f / "motions.csv").string(), 0, "", e.what());
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
 std::string cell(double x) {
   if (!std::isfinite(x)) return "";
   std::ostringstream o;
@@ -159,6 +279,7 @@ int cmd_compare(const std::vector<std::string>& argv) {
     e.label = title_of(e.dir);
     if (e.sweep) {
       analyse_sweep(e);
+      e.drives = analyse_drives(e.dir);
     } else {
       analyse_run(e);
     }
@@ -180,8 +301,24 @@ int cmd_compare(const std::vector<std::string>& argv) {
     table << "," << cell(e.peak_omega) << "," << cell(e.peak) << "," << cell(e.second_omega) << ","
           << cell(e.second) << "\n";
   }
+  std::ostringstream drives;
+  bool any_drive = false;
+  drives << "label,folder,omega_rad_s,omega_e_rad_s,roll_deg_per_m,sway_heel_deg_per_m,"
+            "apparent_heel_deg_per_m,floodwater_moment_Nm_per_m,free_surface_moment_Nm_per_m,"
+            "free_surface_per_heel_Nm_per_deg,free_surface_phase_deg\n";
+  for (const auto& e : entries)
+    for (const auto& r : e.drives) {
+      any_drive = true;
+      const auto& d = r.drive;
+      drives << csv_text(e.label) << "," << csv_text(e.dir.string()) << "," << cell(r.omega) << ","
+             << cell(r.omega_e) << "," << cell(d.roll / kDeg) << "," << cell(d.sway_heel / kDeg)
+             << "," << cell(d.apparent_heel / kDeg) << "," << cell(d.moment) << ","
+             << cell(d.free_surface_moment) << "," << cell(d.free_surface_per_heel * kDeg) << ","
+             << cell(d.free_surface_phase / kDeg) << "\n";
+    }
   fs::create_directories(out);
   core::write_text_atomically(out / "compare.csv", table.str());
+  if (any_drive) core::write_text_atomically(out / "compare_floodwater.csv", drives.str());
 
   std::cout << std::setprecision(4);
   for (const auto& e : entries) {
@@ -190,6 +327,12 @@ int cmd_compare(const std::vector<std::string>& argv) {
       std::cout << "roll RAO peak " << e.peak << " deg/m at " << e.peak_omega << " rad/s";
       if (std::isfinite(e.second)) {
         std::cout << "; next " << e.second << " deg/m at " << e.second_omega << " rad/s";
+      }
+      for (const auto& r : e.drives) {
+        std::cout << "\n  " << r.omega_e << " rad/s: roll " << r.drive.roll / kDeg
+                  << " deg/m, apparent heel " << r.drive.apparent_heel / kDeg
+                  << " deg/m; free surface " << r.drive.free_surface_per_heel * kDeg / 1e6
+                  << " MN m/deg at " << r.drive.free_surface_phase / kDeg << " deg to it";
       }
     } else if (std::isfinite(e.natural_frequency)) {
       std::cout << "roll decay: mean heel " << e.mean_heel << " deg, natural frequency "
@@ -204,6 +347,9 @@ int cmd_compare(const std::vector<std::string>& argv) {
     std::cout << "\n";
   }
   std::cout << "seaflood compare: wrote " << (out / "compare.csv").string() << "\n";
+  if (any_drive) {
+    std::cout << "seaflood compare: wrote " << (out / "compare_floodwater.csv").string() << "\n";
+  }
   if (plot) {
     // (the files first, then the labels: the scripts' argparse takes no file after an option)
     std::string rao_args, rao_labels, run_args, run_labels;

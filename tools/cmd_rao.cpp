@@ -107,12 +107,6 @@ struct RaoRow {
   int fit = kFitVersion;                                 // the fit that made it
 };
 
-std::string folder_name(double omega) {
-  std::ostringstream s;
-  s << "omega_" << std::fixed << std::setprecision(4) << omega;
-  return s.str();
-}
-
 std::string result_toml(const RaoRow& r) {
   std::ostringstream o;
   o << std::setprecision(17)  // (round-trips: rank 0 gathers rao.csv from these files)
@@ -382,16 +376,16 @@ int cmd_rao(const std::vector<std::string>& argv) {
   auto finished = [&] {
     std::map<double, RaoRow> done;
     for (double w : omegas) {
-      const fs::path result = out / folder_name(w) / "result.toml";
+      const fs::path result = out / rao_frequency_folder(w) / "result.toml";
       if (!fs::exists(result)) continue;
       RaoRow r = read_result(result);
       if (r.end < scenario.end_time - 1e-6) continue;
       // A result of an older fit is refitted from its record, and its result.toml rewritten
       // (by rank 0; every rank refits the same record alike).
-      if (r.fit < kFitVersion && fs::exists(out / folder_name(w) / "motions.csv")) {
+      if (r.fit < kFitVersion && fs::exists(out / rao_frequency_folder(w) / "motions.csv")) {
         const double end = r.end;
         r = fit_frequency(w, encounter_omega_of(scenario, setup.hull.gravity, w),
-                          0.5 * scenario.waves.height, out / folder_name(w));
+                          0.5 * scenario.waves.height, out / rao_frequency_folder(w));
         r.end = end;
         if (ranks.rank() == 0) core::write_text_atomically(result, result_toml(r));
       }
@@ -416,7 +410,7 @@ int cmd_rao(const std::vector<std::string>& argv) {
     for (std::size_t i = next++; i < pending.size(); i = next++) {
       const double w = pending[i];
       try {
-        const RaoRow r = run_frequency(setup, w, out / folder_name(w), progress_every,
+        const RaoRow r = run_frequency(setup, w, out / rao_frequency_folder(w), progress_every,
                                        [&](const std::string& m) {
                                          std::lock_guard<std::mutex> g(lock);
                                          say(m);
@@ -439,7 +433,7 @@ int cmd_rao(const std::vector<std::string>& argv) {
         m << "omega " << w << " rad/s failed: " << e.what();
         failures.push_back(m.str());
         say(m.str());
-        std::ofstream(out / folder_name(w) / "error.txt") << e.what() << "\n";
+        std::ofstream(out / rao_frequency_folder(w) / "error.txt") << e.what() << "\n";
       }
     }
   };

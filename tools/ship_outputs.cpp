@@ -66,18 +66,37 @@ void ShipOutputs::write(const coupling::ShipMotionSample& s, double wave) {
   loads_.flush();
 }
 
+namespace {
+std::vector<std::string> split_header(const std::string& line) {
+  std::vector<std::string> header;
+  std::stringstream h(line);
+  std::string c;
+  while (std::getline(h, c, ',')) header.push_back(c);
+  return header;
+}
+}  // namespace
+
+std::string rao_frequency_folder(double omega) {
+  std::ostringstream s;
+  s << "omega_" << std::fixed << std::setprecision(4) << omega;
+  return s.str();
+}
+
+std::vector<std::string> read_csv_header(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw core::InputError(file.string(), 0, "", "cannot read");
+  std::string line;
+  std::getline(in, line);
+  return split_header(line);
+}
+
 MotionSeries read_motion_columns(const std::filesystem::path& file,
                                  const std::vector<std::string>& names) {
   std::ifstream in(file);
   if (!in) throw core::InputError(file.string(), 0, "", "cannot read (no motions.csv here?)");
   std::string line;
   std::getline(in, line);
-  std::vector<std::string> header;
-  {
-    std::stringstream h(line);
-    std::string c;
-    while (std::getline(h, c, ',')) header.push_back(c);
-  }
+  const std::vector<std::string> header = split_header(line);
   std::vector<std::size_t> idx;
   for (const auto& n : names) {
     std::size_t k = 0;

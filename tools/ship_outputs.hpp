@@ -37,6 +37,11 @@ struct MotionSeries {
 };
 MotionSeries read_motion_columns(const std::filesystem::path& motions_csv,
                                  const std::vector<std::string>& names);
+// The folder of one frequency of a `seaflood rao` sweep: omega_<w with 4 decimals>.
+std::string rao_frequency_folder(double omega);
+
+// The column names of a CSV file's first line (throws core::InputError when unreadable).
+std::vector<std::string> read_csv_header(const std::filesystem::path& csv);
 
 // The roll decay of a run's motions.csv (coupling::analyse_roll_decay with `seaflood decay`'s
 // settings): skip the first skip_extrema extrema, stop below min_amplitude_deg.

@@ -2,6 +2,7 @@
 // stays stable with the mass partition and gives the frozen water's natural frequency.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,11 +12,13 @@
 
 #include "core/input_error.hpp"
 #include "coupling/cfd_floodwater.hpp"
+#include "coupling/floodwater_drive.hpp"
 #include "coupling/ns_domain.hpp"
 #include "coupling/ship_motion.hpp"
 #include "ns/solver.hpp"
 #include "seakeeping/hull.hpp"
 #include "seakeeping/hydrostatics.hpp"
+#include "tests/ns/sloshing_reference.hpp"
 
 namespace fs = std::filesystem;
 using namespace seaflood::coupling;
@@ -189,6 +192,113 @@ TEST(CfdFloodwater, HeavingTankLoadSplitsIntoTheWeightAndTheWatersInertia) {
   EXPECT_LT(worst_weight, 5e-3);
   EXPECT_NEAR(k, 1.0, 0.03);
   EXPECT_GT(r.max_amplitude, 0.01);  // it did heave
+}
+
+// The floodwater driven by the ship's sway: the tank of Liu and Lin (2008; 0.57 m across,
+// 0.15 m of water, thesis Sec. 7.2) as a compartment 0.04 m long, swayed as y = -a sin(w t)
+// from rest (fluid at rest in the tank at t = 0), upright, below its first sloshing mode w1
+// (w = 0.583 w1, a = 5 mm, the non-resonant case) and above it (1.4 w1, a = 2 mm). The
+// free surface's roll moment about O (0.25 m above the still surface: the water's whole
+// moment less that of the same water frozen, floodwater_drive.hpp), set against the heel of
+// the apparent gravity a_y / g, must be the linear potential solution's
+// (tests/ns/sloshing_reference.hpp, the same transient from rest included, both fitted over
+// the same last two periods): magnitude within 5% and phase within 5 deg. Measured on 2 cm
+// cells: -0.5% and -0.1 deg below, -0.9% and -0.3 deg above (on 1 cm cells -2.1% and +0.5 deg,
+// -2.7% and -0.3 deg: 28 times the cost); the VOF's elevation in this tank is within 5% of the
+// linear solution over 2 s on 5 mm cells (tests/ns/validation_sloshing.cpp). The
+// linear solution is in phase with the apparent heel below the mode (4.6 N m/rad in the
+// steady state, against rho g i = 6.06 in the quasi-static limit: the lateral sloshing
+// force's moment about O, above the water, takes part of it) and above it (11.4). A frame
+// acceleration of the wrong sign puts the phase 180 deg off; the frozen water's moment left in
+// (its rigid inertia, m g (z_c - z_O) = -10.9 N m/rad of apparent heel) would turn the phase
+// by 180 deg below the mode and cut the magnitude by 79% above it.
+TEST(CfdFloodwater, SwayedTankAnswersTheApparentHeelAsLinearSloshingTheory) {
+  seaflood::test::SloshingTank tank;
+  tank.gravity = 9.81;
+  const double w1 = seaflood::test::natural_frequency(1, tank);
+  const double width = 0.04, bottom = 0.1, draft = 0.5, rho = 1000.0;
+  const double z_o = draft - (bottom + tank.depth);  // O above the still surface
+  Compartments cs;
+  cs.file = "liu-lin-tank (test)";
+  Compartment c;
+  c.name = "T";
+  c.shape = make_box({-0.5 * width, -0.5 * tank.length, bottom},
+                     {0.5 * width, 0.5 * tank.length, bottom + 0.30});
+  c.floodable_volume = volume(c.shape);
+  cs.compartments.push_back(c);
+  const double cell = 0.02;
+  for (const double ratio : {0.583, 1.4}) {
+    tank.omega = ratio * w1;
+    tank.amplitude = ratio < 1.0 ? 0.005 : 0.002;
+    CfdFloodwaterOptions o;
+    o.domain.cell = cell;
+    o.coupling_step = 0.005;
+    o.design_draft = draft;
+    o.gravity = tank.gravity;
+    o.fluids.water_density = rho;
+    o.time_step.courant_limit = 0.5;
+    o.time_step.max_step = 2e-3;
+    const double mass = rho * tank.length * width * tank.depth;
+    CfdFloodwater cfd(cs, {mass / rho}, o);
+    const auto cols = cfd.output_columns();
+    auto column = [&](const std::string& name) {
+      const auto at = std::find(cols.begin(), cols.end(), name);
+      EXPECT_NE(at, cols.end()) << name;
+      return static_cast<std::size_t>(at - cols.begin());
+    };
+    const std::size_t hydrostatic = column("floodwater.roll_hydrostatic_Nm"),
+                      dynamic = column("floodwater.roll_dynamic_Nm"), zc = column("T.zc_m");
+    const double w = tank.omega, a = tank.amplitude;
+    auto motion = [&](double t) {
+      ShipKinematics m;
+      m.x[Sway] = -a * std::sin(w * t);
+      m.v[Sway] = -a * w * std::cos(w * t);
+      m.a[Sway] = a * w * w * std::sin(w * t);
+      return m;
+    };
+    const double period = 2.0 * std::numbers::pi / w;
+    const double end = ratio < 1.0 ? 3.0 * period : 6.0 * period;
+    FloodwaterDriveRecord got, exact;
+    cfd.start(0.0, motion(0.0));
+    Eigen::VectorXd none;
+    double centroid = 0.0;
+    for (int n = 0; (n + 1) * o.coupling_step < end + 1e-9; ++n) {
+      const double t0 = n * o.coupling_step, t1 = (n + 1) * o.coupling_step;
+      cfd.advance(t0, motion(t0), t1, motion(t1));
+      const auto m = motion(t1);
+      const auto out = cfd.outputs(t1, m.x, none);
+      centroid = out[zc];
+      // The exact total: the free surface's moment plus the rigid water's inertia about O.
+      const double rigid = mass * -(0.5 * tank.depth + z_o) * m.a[Sway];
+      const double linear =
+          width * seaflood::test::sloshing_free_surface_roll_moment(t1, z_o, tank, rho) + rigid;
+      for (FloodwaterDriveRecord* r : {&got, &exact}) {
+        r->t.push_back(t1);
+        r->wave.push_back(m.x[Sway]);  // (per metre of sway amplitude)
+        r->sway.push_back(m.x[Sway]);
+        r->heave.push_back(0.0);
+        r->roll.push_back(0.0);
+        r->moment.push_back(r == &exact ? linear : out[hydrostatic] + out[dynamic]);
+      }
+    }
+    got.frozen = {mass, 0.0, mass * (centroid - draft), 0.0};
+    exact.frozen = {mass, 0.0, -mass * (0.5 * tank.depth + z_o), 0.0};
+    const auto g = floodwater_drive(got, w, end - 2.0 * period, end, tank.gravity);
+    const auto e = floodwater_drive(exact, w, end - 2.0 * period, end, tank.gravity);
+    const double deg = 180.0 / std::numbers::pi;
+    std::printf(
+        "swayed tank at %.3f w1, %.0f mm cells: free-surface moment %.4g N m/rad of apparent heel "
+        "at %.1f deg, linear theory %.4g at %.1f deg (%+.1f%%)\n",
+        ratio, 1e3 * cell, g.free_surface_per_heel, g.free_surface_phase * deg,
+        e.free_surface_per_heel, e.free_surface_phase * deg,
+        100.0 * (g.free_surface_per_heel / e.free_surface_per_heel - 1.0));
+    EXPECT_LT(std::abs(e.free_surface_phase), 20.0 / deg) << ratio;  // (the theory, in phase)
+    EXPECT_NEAR(g.free_surface_per_heel / e.free_surface_per_heel, 1.0, 0.05) << ratio;
+    EXPECT_LT(std::abs(std::remainder(g.free_surface_phase - e.free_surface_phase,
+                                      2.0 * std::numbers::pi)),
+              5.0 / deg)
+        << ratio;
+  }
 }
 
 namespace {

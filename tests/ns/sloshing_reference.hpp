@@ -79,6 +79,12 @@ inline double response_rate(double wn, double w, double t) {
   const double s = 0.5 * (wn + w), d = 0.5 * (wn - w);
   return w * t * std::sin(s * t) * sinc(d * t) / (wn + w);
 }
+// G_n''(t) = w [s t cos(s t) sinc(d t) + sin(s t) cos(d t)] / (w_n + w), the derivative of
+// G_n' = w sin(s t) sin(d t) / (d (w_n + w)), in the same cancellation-free form.
+inline double response_acceleration(double wn, double w, double t) {
+  const double s = 0.5 * (wn + w), d = 0.5 * (wn - w);
+  return w * (s * t * std::cos(s * t) * sinc(d * t) + std::sin(s * t) * std::cos(d * t)) / (wn + w);
+}
 
 }  // namespace sloshing_detail
 
@@ -126,6 +132,41 @@ inline double sloshing_potential(double x_from_left_wall, double z, double t,
     phi += b * std::cos(k * x_from_left_wall) * vertical;
   }
   return phi;
+}
+
+// The roll moment (N m per metre of tank width across the plane of motion, about a point O on
+// the tank's centre line x = L/2 at a height z_o above the still surface) of the linear
+// solution's dynamic pressure on the walls and the bottom, less the moment of the rigid
+// water's inertia -m x_T'' acting at its centroid: the free surface's moment of
+// coupling/floodwater_drive.hpp (the water's moment beyond the same water frozen). Axes: y = x -
+// L/2 along the motion, z up, the moment M = y F_z - (z - z_o) F_y of the loads F on the walls (the
+// fluid's pressure p times the wall's normal out of the fluid). The linear pressure less the
+// hydrostatic part is p_d = -rho (phi_t + x_T'' (x - L/2)); integrated to the still surface (the
+// elevation's part is of second order):
+//   bottom:  int y (-p_d) dx = rho x_T'' L^3 / 12 + rho sum_n B_n' c_n (L / 2) / cosh(k_n h),
+//   walls:   int (z - z_o) [p_d(x=0) - p_d(x=L)] dz = rho x_T'' L h (-h/2 - z_o)
+//            + 2 rho sum_n B_n' [z_o sinh(k_n h) / k_n + (cosh(k_n h) - 1) / k_n^2] / cosh(k_n h),
+// where the first wall term is the rigid inertia's moment, left out. In the quasi-static
+// limit (w -> 0, B_n' ~ w^4) the rest is rho x_T'' L^3 / 12 = rho g i (x_T'' / g): the free
+// surface's moment at the tilt of the apparent gravity.
+inline double sloshing_free_surface_roll_moment(double t, double z_o, const SloshingTank& tank,
+                                                double density, int modes = 50) {
+  const double L = tank.length, h = tank.depth;
+  double m = tank.amplitude * tank.omega * tank.omega * std::sin(tank.omega * t) * L * L * L / 12.0;
+  for (int n = 1; n <= modes; n += 2) {
+    const double k = sloshing_detail::wavenumber(n, tank);
+    const double wn = natural_frequency(n, tank);
+    const double npi = n * std::numbers::pi;
+    const double c_n = -4.0 * L / (npi * npi);
+    const double b_rate = sloshing_detail::modal_forcing(n, wn, tank) *
+                          sloshing_detail::response_acceleration(wn, tank.omega, t) /
+                          (k * std::tanh(k * h));
+    // (1 / cosh, sinh / cosh and (cosh - 1) / cosh, which do not overflow for high modes)
+    const double sech = 2.0 * std::exp(-k * h) / (1.0 + std::exp(-2.0 * k * h));
+    m += b_rate *
+         (c_n * 0.5 * L * sech + 2.0 * (z_o * std::tanh(k * h) / k + (1.0 - sech) / (k * k)));
+  }
+  return density * m;
 }
 
 // Tank displacement x_T(t) = -a sin(w t) and acceleration x_T''(t) = a w^2 sin(w t).

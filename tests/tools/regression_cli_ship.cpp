@@ -434,6 +434,7 @@ TEST(CliShip, RaoSweepResumesWithoutRecomputingFinishedFrequencies) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(fs::exists(cmp / "compare.csv"));
   EXPECT_TRUE(fs::exists(cmp / "compare_rao.png")) << r.output;
+  EXPECT_FALSE(fs::exists(cmp / "compare_floodwater.csv"));  // (no floodwater)
   // A frequency outside the database: clear error before anything runs.
   r = run("rao " + kScen + "prr1-like-intact-rao.toml" + kSmallDb + " --omegas 2.5 --out " +
           fresh("seaflood-cli-ship-rao-bad").string());
@@ -561,6 +562,45 @@ TEST(CliShip, RaoSweepContinuesAStoppedCfdFrequencyFromItsCheckpoint) {
     EXPECT_EQ(slurp(a / "omega_1.0000" / f), slurp(b / "omega_1.0000" / f)) << f;
   }
   EXPECT_EQ(slurp(a / "rao.csv"), slurp(b / "rao.csv"));
+  // The two sweeps side by side: with floodwater, compare adds what drives it, per frequency
+  // (a row each, the same record: the same figures; the physics of it is checked in
+  // tests/coupling: unit_floodwater_drive.cpp, verification_cfd_floodwater.cpp).
+  const auto cmp = fresh("seaflood-cli-rao-cfd-compare");
+  const auto cr =
+      run("compare " + a.string() + " " + b.string() + " --no-plot --out " + cmp.string());
+  ASSERT_EQ(cr.status, 0) << cr.output;
+  EXPECT_NE(cr.output.find("1 rad/s: roll "), std::string::npos) << cr.output;
+  // (two quoted text columns, label and folder, then numbers: read from the line's end)
+  seaflood::test::CsvTable drive;
+  {
+    std::ifstream in(cmp / "compare_floodwater.csv");
+    std::string line, c;
+    std::getline(in, line);
+    std::vector<std::string> names;
+    for (std::istringstream h(line); std::getline(h, c, ',');) names.push_back(c);
+    for (std::size_t k = 2; k < names.size(); ++k) drive.column[names[k]] = static_cast<int>(k - 2);
+    while (std::getline(in, line)) {
+      std::vector<std::string> cells;
+      for (std::istringstream r(line); std::getline(r, c, ',');) cells.push_back(c);
+      ASSERT_GE(cells.size(), names.size()) << line;
+      std::vector<double> values;
+      for (std::size_t k = cells.size() - (names.size() - 2); k < cells.size(); ++k)
+        values.push_back(std::stod(cells[k]));
+      drive.rows.push_back(values);
+    }
+  }
+  ASSERT_EQ(drive.rows.size(), 2u);
+  const auto rao = seaflood::test::read_csv_table(a / "rao.csv");
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(drive.at(i, "omega_e_rad_s"), 1.0);
+    // (the roll over the RAO fit's own window, as rao.csv's, to the 6 digits of compare's tables)
+    EXPECT_NEAR(drive.at(i, "roll_deg_per_m"), rao.at(0, "roll_deg_per_m"),
+                5e-6 * rao.at(0, "roll_deg_per_m"));
+    EXPECT_GT(drive.at(i, "apparent_heel_deg_per_m"), 0.0);
+    EXPECT_GT(drive.at(i, "free_surface_per_heel_Nm_per_deg"), 0.0);
+    EXPECT_LE(std::abs(drive.at(i, "free_surface_phase_deg")), 180.0);
+    EXPECT_EQ(drive.at(i, "free_surface_phase_deg"), drive.at(0, "free_surface_phase_deg"));
+  }
 }
 
 // The database approach (`database.coefficients = "instantaneous"`) on the free barge as it
