@@ -45,6 +45,7 @@ const char* kUsage =
     "                     part (beyond the same water frozen; N m per metre), that part per\n"
     "                     degree of apparent heel and its phase to it (deg; 0 in the\n"
     "                     quasi-static limit of a tank), over the fit's last periods\n"
+    "  compare_floodwater.png  those against the frequency, one curve per label\n"
     "  compare_rao.png    the roll RAOs of the sweeps, one curve each\n"
     "  compare_roll.png   the roll of the runs against time, one curve each\n"
     "  --no-plot          the table only (the plots need python3 with matplotlib)\n";
@@ -365,6 +366,11 @@ int cmd_compare(const std::vector<std::string>& argv) {
     if (!rao_args.empty()) {
       run_plot_script("plot_rao.py", rao_args + rao_labels + "--out " +
                                          shell_quote((out / "compare_rao.png").string()));
+    }
+    if (any_drive) {
+      run_plot_script("plot_floodwater_drive.py",
+                      shell_quote((out / "compare_floodwater.csv").string()) + " --out " +
+                          shell_quote((out / "compare_floodwater.png").string()));
     }
     if (!run_args.empty()) {
       run_plot_script("plot_decay.py", run_args + "--out " +
