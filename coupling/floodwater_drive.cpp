@@ -1,5 +1,6 @@
 #include "coupling/floodwater_drive.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <stdexcept>
@@ -27,6 +28,42 @@ Complex response(const std::vector<double>& t, const std::vector<double>& x, dou
 }
 
 }  // namespace
+
+FrozenWater frozen_water(const std::vector<double>& t, const std::vector<double>& roll,
+                         const std::vector<CompartmentWaterSeries>& compartments, double start,
+                         double z_o) {
+  double heel = 0.0;
+  int samples = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (!(t[k] > start)) continue;
+    heel += roll.at(k);
+    ++samples;
+  }
+  heel /= std::max(samples, 1);
+  FrozenWater f;
+  for (const auto& c : compartments) {
+    double mass = 0.0, y = 0.0, z = 0.0;
+    int wet = 0;
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      if (!(t[k] > start) || !(c.mass.at(k) > 0.0)) continue;
+      mass += c.mass[k];
+      y += c.y.at(k);
+      z += c.z.at(k) - z_o;
+      ++wet;
+    }
+    if (wet == 0) continue;
+    mass /= samples;
+    y /= wet;
+    z /= wet;
+    const double ry = y * std::cos(heel) - z * std::sin(heel);
+    const double rz = y * std::sin(heel) + z * std::cos(heel);
+    f.mass += mass;
+    f.first_y += mass * ry;
+    f.first_z += mass * rz;
+    f.second += mass * (ry * ry + rz * rz);
+  }
+  return f;
+}
 
 FloodwaterDrive floodwater_drive(const FloodwaterDriveRecord& r, double omega, double t_start,
                                  double t_end, double gravity) {

@@ -47,6 +47,20 @@ struct FrozenWater {
   double mass = 0.0, first_y = 0.0, first_z = 0.0, second = 0.0;
 };
 
+// One compartment's water over a record (flooding.csv): mass (kg) and centroid in ship axes
+// (y, z from the baseline; m; NaN or any value where the mass is 0).
+struct CompartmentWaterSeries {
+  std::vector<double> mass, y, z;
+};
+
+// The water of a record's window (t > start) as point masses, one per compartment at its mean
+// centroid, arms from O (z_o: its height above the baseline, the design draft) turned into
+// earth-aligned axes by the window's mean heel (roll in rad). A compartment dry for part of the
+// window counts as empty then.
+FrozenWater frozen_water(const std::vector<double>& t, const std::vector<double>& roll,
+                         const std::vector<CompartmentWaterSeries>& compartments, double start,
+                         double z_o);
+
 struct FloodwaterDriveRecord {
   std::vector<double> t;       // s, strictly increasing
   std::vector<double> wave;    // m, the wave elevation at O

@@ -446,6 +446,27 @@ std::unique_ptr<FloodwaterModel> make_cfd_floodwater(const ShipSetup& setup,
 
 }  // namespace
 
+std::unique_ptr<FloodwaterModel> make_floodwater(const ShipSetup& setup,
+                                                 const seakeeping::Vector5d& x0,
+                                                 const seakeeping::IncidentWave& wave) {
+  const auto& sc = setup.scenario;
+  if (sc.floodwater == "none") return std::make_unique<NoFloodwater>();
+  if (sc.floodwater == "frozen") {
+    return std::make_unique<FrozenFloodwater>(*setup.compartments, setup.equilibrium.volumes,
+                                              setup.equilibrium.x, setup.hull.draft,
+                                              setup.hull.water_density, setup.hull.gravity);
+  }
+  const auto volumes = flooded_volumes(setup.hull, setup.flood, x0);
+  if (sc.floodwater == "cfd") return make_cfd_floodwater(setup, volumes, wave);
+  QuasiStaticOptions q;
+  q.rho = setup.hull.water_density;
+  q.gravity = setup.hull.gravity;
+  q.design_draft = setup.hull.draft;
+  q.wave = wave;
+  q.wave_ramp_time = sc.waves.ramp;
+  return std::make_unique<QuasiStaticFloodwater>(*setup.compartments, volumes, q);
+}
+
 ShipSimulation::ShipSimulation(const ShipSetup& setup, const seakeeping::IncidentWave& wave,
                                SimulationLimits limits)
     : setup_(setup), limits_(limits) {
@@ -454,26 +475,7 @@ ShipSimulation::ShipSimulation(const ShipSetup& setup, const seakeeping::Inciden
   for (int j = 0; j < seakeeping::kDofs; ++j) {
     if (!std::isnan(sc.initial_x(j))) initial_.x(j) = sc.initial_x(j);
   }
-  const double rho = setup.hull.water_density;
-  if (sc.floodwater == "none") {
-    floodwater_ = std::make_unique<NoFloodwater>();
-  } else if (sc.floodwater == "frozen") {
-    floodwater_ = std::make_unique<FrozenFloodwater>(*setup.compartments, setup.equilibrium.volumes,
-                                                     setup.equilibrium.x, setup.hull.draft, rho,
-                                                     setup.hull.gravity);
-  } else if (sc.floodwater == "cfd") {
-    floodwater_ =
-        make_cfd_floodwater(setup, flooded_volumes(setup.hull, setup.flood, initial_.x), wave);
-  } else {
-    QuasiStaticOptions q;
-    q.rho = rho;
-    q.gravity = setup.hull.gravity;
-    q.design_draft = setup.hull.draft;
-    q.wave = wave;
-    q.wave_ramp_time = sc.waves.ramp;
-    floodwater_ = std::make_unique<QuasiStaticFloodwater>(
-        *setup.compartments, flooded_volumes(setup.hull, setup.flood, initial_.x), q);
-  }
+  floodwater_ = make_floodwater(setup, initial_.x, wave);
   ShipMotionOptions o;
   o.condition_draft = setup.equilibrium.draft;
   o.condition_heel = setup.equilibrium.x(Roll);

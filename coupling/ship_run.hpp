@@ -49,6 +49,13 @@ ShipSetup prepare_ship(const ShipScenario& scenario,
 seakeeping::IncidentWave case_wave(const ShipScenario& scenario, double gravity);
 seakeeping::IncidentWave case_wave(const ShipScenario& scenario, double gravity, double omega);
 
+// The case's floodwater model (floodwater.model: none, frozen, quasi_static, cfd) in a fresh
+// state, its water at the volumes the case's flooded condition gives at the pose x0, its sea
+// (quasi-static openings, the CFD's sea box) in `wave`.
+std::unique_ptr<FloodwaterModel> make_floodwater(const ShipSetup& setup,
+                                                 const seakeeping::Vector5d& x0,
+                                                 const seakeeping::IncidentWave& wave);
+
 // One time-domain simulation of the setup in `wave`: builds the floodwater model (fresh
 // state) and ShipMotion, integrates to the case's end time and hands each output sample to
 // observer. The run stops with std::runtime_error when the ship leaves the database's

@@ -136,47 +136,6 @@ void analyse_sweep(Entry& e) {
   }
 }
 
-// The water of a record's window (t > start) as point masses, one per compartment at its
-// mean centroid (columns: mass_kg, yc_m, zc_m of each compartment in turn, ship axes), arms
-// from O (the design waterline, draft m above the baseline) turned into earth-aligned axes by
-// the window's mean heel (roll in rad). A compartment dry for part of the window counts as
-// empty then.
-coupling::FrozenWater frozen_water_of(const std::vector<double>& t, const std::vector<double>& roll,
-                                      const std::vector<std::vector<double>>& columns, double start,
-                                      double draft) {
-  double heel = 0.0;
-  int samples = 0;
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    if (!(t[k] > start)) continue;
-    heel += roll[k];
-    ++samples;
-  }
-  heel /= std::max(samples, 1);
-  coupling::FrozenWater f;
-  for (std::size_t p = 0; p + 2 < columns.size(); p += 3) {
-    double mass = 0.0, y = 0.0, z = 0.0;
-    int wet = 0;
-    for (std::size_t k = 0; k < t.size(); ++k) {
-      if (!(t[k] > start) || !(columns[p][k] > 0.0)) continue;
-      mass += columns[p][k];
-      y += columns[p + 1][k];
-      z += columns[p + 2][k] - draft;
-      ++wet;
-    }
-    if (wet == 0) continue;
-    mass /= samples;
-    y /= wet;
-    z /= wet;
-    const double ry = y * std::cos(heel) - z * std::sin(heel);
-    const double rz = y * std::sin(heel) + z * std::cos(heel);
-    f.mass += mass;
-    f.first_y += mass * ry;
-    f.first_z += mass * rz;
-    f.second += mass * (ry * ry + rz * rz);
-  }
-  return f;
-}
-
 // The floodwater's drive at each frequency of a sweep whose runs have floodwater
 // (coupling/floodwater_drive.hpp), over the last periods_used periods of each record (the
 // RAO fit's), at the frequency of the fit (omega_e_rad_s where rao.csv has it).
@@ -227,7 +186,10 @@ std::vector<DriveRow> analyse_drives(const fs::path& dir) {
     r.moment = l.columns[0];
     const double end = m.t.back();
     const double start = end - table.columns[0][i] * 2.0 * std::numbers::pi / row.omega_e;
-    r.frozen = frozen_water_of(r.t, r.roll, w.columns, start, hull->draft);
+    std::vector<coupling::CompartmentWaterSeries> waters;
+    for (std::size_t p = 0; p < parts.size(); ++p)
+      waters.push_back({w.columns[3 * p], w.columns[3 * p + 1], w.columns[3 * p + 2]});
+    r.frozen = coupling::frozen_water(r.t, r.roll, waters, start, hull->draft);
     if (!(r.frozen.mass > 0.0)) continue;  // no water in the window
     r.centroid_height = r.frozen.first_z / r.frozen.mass;
     try {

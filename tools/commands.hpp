@@ -34,6 +34,7 @@ int cmd_run(const std::vector<std::string>& args);
 int cmd_rao(const std::vector<std::string>& args);
 int cmd_decay(const std::vector<std::string>& args);
 int cmd_compare(const std::vector<std::string>& args);
+int cmd_forced(const std::vector<std::string>& args);
 
 // `seaflood run` of a kind = "ship" case (tools/cmd_run_ship.cpp).
 int run_ship(const std::filesystem::path& case_file, const std::filesystem::path& out,

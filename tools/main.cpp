@@ -23,6 +23,8 @@ const CommandEntry kCommands[] = {
     {"decay", "natural frequency and damping of a roll decay run", &seaflood::cli::cmd_decay},
     {"compare", "finished runs and RAO sweeps side by side: one table, one set of plots",
      &seaflood::cli::cmd_compare},
+    {"forced", "forced-oscillation test of a ship case's floodwater (an anti-roll tank's test)",
+     &seaflood::cli::cmd_forced},
     {"hydrostatics", "hydrostatics of a hull at a draft, heel and trim; GZ curve",
      &seaflood::cli::cmd_hydrostatics},
     {"hydro section", "2-D BEM added mass, damping, excitation of one section",

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -622,4 +624,69 @@ TEST(CliShip, InstantaneousCoefficientsStopWhereTheDatabaseEnds) {
   for (std::string l; std::getline(in, l);) ++rows;
   EXPECT_GT(rows, 100u);  // the flooding before the stop, every 0.5 s
   EXPECT_LT(rows, 600u);
+}
+
+// `seaflood forced`: the intact ship's water (hold and double bottom, no opening) by CFD on
+// the coarse 1.5 m grid, forced in roll (1 deg) and in sway at 0.3 rad/s, below the hold's
+// first sloshing mode (0.82 rad/s on 0.4 m cells, docs/validation/cfd-coupling.md). The water
+// answers the heel of the apparent gravity whichever motion makes it: the sway's amplitude
+// g phi_a / w^2 = 1.86 m gives the apparent heel of the 1 deg roll (0.976 deg: the roll less
+// its acceleration at the water's height), and both free-surface moments per degree of it
+// must agree within 3% (measured 1.8%), in phase within 3 deg (-0.4 and -1.2 deg). Each must
+// be the hold's free-surface effect rho g i (16 m by 26.16 m at the water: 4.19 MN m/deg)
+// magnified as a tank is below its first mode, 1 / (1 - (w / w1)^2) = 1.15 for nearly all of
+// i (the first mode holds 96 / pi^4 of it), within 10% for the 1.5 m grid's staircase of the
+// hold's sides (measured +1.5% and -0.3%). The whole moment, the frozen water's left in
+// (mostly the weight of the water below O turned with the roll), would be 27% lower in both.
+TEST(CliShip, ForcedRollAndSwayGiveTheHoldsFreeSurfaceMomentPerApparentHeel) {
+  const std::string forced = "forced " + kScen + "prr1-like-intact-with-water-rao-cfd.toml" +
+                             kSmallDb + " --set floodwater.cfd.cell_m=1.5" +
+                             " --set floodwater.cfd.max_step_s=0.05 --omegas 0.3 --periods 5" +
+                             " --ramp-periods 2 --threads 1";
+  const auto roll = fresh("seaflood-cli-forced-roll"), sway = fresh("seaflood-cli-forced-sway");
+  auto r = run(forced + " --dof roll --amplitude 1 --out " + roll.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = run(forced + " --dof sway --amplitude 1.86 --out " + sway.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const auto& d : {roll, sway}) {
+    for (const char* f : {"motions.csv", "loads.csv", "flooding.csv", "result.toml"})
+      EXPECT_TRUE(fs::exists(d / "omega_0.3000" / f)) << d << " " << f;
+  }
+  // (forced.csv: one text column, dof, among the numbers)
+  auto row = [](const fs::path& file) {
+    std::ifstream in(file);
+    std::string header, line, c;
+    std::getline(in, header);
+    std::getline(in, line);
+    std::map<std::string, std::string> m;
+    std::istringstream h(header), v(line);
+    for (std::string name; std::getline(h, name, ',') && std::getline(v, c, ',');) m[name] = c;
+    return m;
+  };
+  const auto a = row(roll / "forced.csv"), b = row(sway / "forced.csv");
+  ASSERT_EQ(a.count("free_surface_per_heel_Nm_per_deg"), 1u);
+  EXPECT_EQ(a.at("dof"), "roll");
+  EXPECT_EQ(b.at("dof"), "sway");
+  const double fa = std::stod(a.at("free_surface_per_heel_Nm_per_deg"));
+  const double fb = std::stod(b.at("free_surface_per_heel_Nm_per_deg"));
+  EXPECT_NEAR(std::stod(a.at("apparent_heel_per_unit")), 0.976, 0.005);
+  EXPECT_NEAR(std::stod(b.at("apparent_heel_per_unit")) * 1.86, 0.976, 0.005);
+  EXPECT_NEAR(fa / fb, 1.0, 0.03);
+  EXPECT_LT(std::abs(std::stod(a.at("free_surface_phase_deg"))), 3.0);
+  EXPECT_LT(std::abs(std::stod(b.at("free_surface_phase_deg"))), 3.0);
+  const double breadth = 13.8629 + 12.3;  // hulls/prr1-like/compartments.toml, the hold
+  const double rho_g_i =
+      1025.0 * 9.80665 * 16.0 * std::pow(breadth, 3) / 12.0 * (std::numbers::pi / 180.0);
+  const double magnified = rho_g_i / (1.0 - std::pow(0.3 / 0.82, 2));
+  EXPECT_NEAR(fa / magnified, 1.0, 0.10);
+  EXPECT_NEAR(fb / magnified, 1.0, 0.10);
+  // A case whose floodwater is not the CFD: refused by key, nothing run.
+  const auto bad = fresh("seaflood-cli-forced-bad");
+  r = run(forced + " --dof roll --amplitude 1 --set floodwater.model=quasi_static --out " +
+          bad.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("floodwater.model"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(bad / "forced.csv"));
+  r = run(forced + " --dof pitch --amplitude 1 --out " + bad.string());
+  EXPECT_EQ(r.status, 2) << r.output;
 }
