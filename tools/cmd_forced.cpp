@@ -2,7 +2,6 @@
 // oscillation test of a ship case's floodwater (coupling/forced_oscillation.hpp), one run per
 // frequency, and the water's moment against the motion and against the apparent heel.
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -27,6 +26,7 @@
 #include "coupling/ship_scenario.hpp"
 #include "tools/cli_args.hpp"
 #include "tools/commands.hpp"
+#include "tools/parallel_for.hpp"
 #include "tools/ship_outputs.hpp"
 
 namespace seaflood::cli {
@@ -221,68 +221,61 @@ int cmd_forced(const std::vector<std::string>& argv) {
   }
   if (!rows.empty()) say("resuming: " + std::to_string(rows.size()) + " frequencies already done");
   std::mutex lock;
-  std::atomic<std::size_t> next{0};
   std::vector<std::string> failures;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < pending.size(); i = next++) {
-      const double w = pending[i];
-      const fs::path dir = out / rao_frequency_folder(w);
-      try {
-        coupling::ForcedOscillation f;
-        f.dof = dof;
-        f.amplitude = amplitude * unit;
-        f.omega = w;
-        const double period = 2.0 * std::numbers::pi / w;
-        f.ramp = ramp_periods * period;
-        f.end = periods * period;
-        f.output_step = scenario.output_every;
-        fs::create_directories(dir);
-        const auto model = coupling::make_floodwater(setup, setup.equilibrium.x, {});
-        const auto columns = model->output_columns();
-        ShipOutputs files(dir, columns);
-        std::vector<coupling::ShipMotionSample> samples;
-        const auto wall = std::chrono::steady_clock::now();
-        double last_report = 0.0;
-        coupling::run_forced_oscillation(
-            setup, *model, f, [&](const coupling::ShipMotionSample& s) {
-              files.write(s, 0.0);
-              samples.push_back(s);
-              const double elapsed =
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
-              if (elapsed - last_report >= 60.0) {
-                last_report = elapsed;
-                std::ostringstream m;
-                m << std::fixed << std::setprecision(1) << "omega " << w << " rad/s: t = " << s.t
-                  << " of " << f.end << " s, wall " << elapsed << " s";
-                std::lock_guard<std::mutex> g(lock);
-                say(m.str());
-              }
-            });
-        const ForcedRow r = fit_forced(samples, columns, f, unit, setup.hull.draft,
-                                       setup.hull.gravity, periods - ramp_periods);
-        core::write_text_atomically(dir / "result.toml", result_toml(r, dof_name));
-        std::lock_guard<std::mutex> g(lock);
-        rows[w] = r;
-        write_forced_csv(out / "forced.csv", rows, dof_name);
-        std::ostringstream m;
-        m << std::setprecision(4) << "omega " << w << " rad/s: roll moment " << r.moment
-          << " N m per " << (dof == seakeeping::Roll ? "deg" : "m") << " at " << r.moment_phase
-          << " deg; free surface " << r.free_surface / 1e6 << " MN m/deg of apparent heel at "
-          << r.free_surface_phase << " deg [" << rows.size() << "/" << omegas.size() << "]";
-        say(m.str());
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> g(lock);
-        failures.push_back(e.what());
-        say("omega " + std::to_string(w) + " rad/s failed: " + e.what());
-        fs::create_directories(dir);
-        std::ofstream(dir / "error.txt") << e.what() << "\n";
-      }
+  parallel_for(pending.size(), threads, [&](std::size_t i) {
+    const double w = pending[i];
+    const fs::path dir = out / rao_frequency_folder(w);
+    try {
+      coupling::ForcedOscillation f;
+      f.dof = dof;
+      f.amplitude = amplitude * unit;
+      f.omega = w;
+      const double period = 2.0 * std::numbers::pi / w;
+      f.ramp = ramp_periods * period;
+      f.end = periods * period;
+      f.output_step = scenario.output_every;
+      fs::create_directories(dir);
+      const auto model = coupling::make_floodwater(setup, setup.equilibrium.x, {});
+      const auto columns = model->output_columns();
+      ShipOutputs files(dir, columns);
+      std::vector<coupling::ShipMotionSample> samples;
+      const auto wall = std::chrono::steady_clock::now();
+      double last_report = 0.0;
+      coupling::run_forced_oscillation(setup, *model, f, [&](const coupling::ShipMotionSample& s) {
+        files.write(s, 0.0);
+        samples.push_back(s);
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
+        if (elapsed - last_report >= 60.0) {
+          last_report = elapsed;
+          std::ostringstream m;
+          m << "omega " << w << " rad/s: " << std::fixed << std::setprecision(1) << "t = " << s.t
+            << " of " << f.end << " s, wall " << elapsed << " s, ETA "
+            << (s.t > 0.0 ? elapsed * (f.end - s.t) / s.t : 0.0) << " s";
+          std::lock_guard<std::mutex> g(lock);
+          say(m.str());
+        }
+      });
+      const ForcedRow r = fit_forced(samples, columns, f, unit, setup.hull.draft,
+                                     setup.hull.gravity, periods - ramp_periods);
+      core::write_text_atomically(dir / "result.toml", result_toml(r, dof_name));
+      std::lock_guard<std::mutex> g(lock);
+      rows[w] = r;
+      write_forced_csv(out / "forced.csv", rows, dof_name);
+      std::ostringstream m;
+      m << std::setprecision(4) << "omega " << w << " rad/s: roll moment " << r.moment
+        << " N m per " << (dof == seakeeping::Roll ? "deg" : "m") << " at " << r.moment_phase
+        << " deg; free surface " << r.free_surface / 1e6 << " MN m/deg of apparent heel at "
+        << r.free_surface_phase << " deg [" << rows.size() << "/" << omegas.size() << "]";
+      say(m.str());
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> g(lock);
+      failures.push_back(e.what());
+      say("omega " + std::to_string(w) + " rad/s failed: " + e.what());
+      fs::create_directories(dir);
+      std::ofstream(dir / "error.txt") << e.what() << "\n";
     }
-  };
-  std::vector<std::thread> pool;
-  for (int k = 0; k < std::min<int>(threads, static_cast<int>(pending.size())); ++k)
-    pool.emplace_back(worker);
-  for (auto& th : pool) th.join();
+  });
   write_forced_csv(out / "forced.csv", rows, dof_name);
   say("wrote " + (out / "forced.csv").string());
   if (!failures.empty()) {

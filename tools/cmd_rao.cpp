@@ -1,7 +1,6 @@
 // `seaflood rao CASE.toml --omegas LIST --out DIR`: one time-domain run per wave frequency
 // (threads), harmonic fits once the transient has died out, rao.csv and a plot; resumable.
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -27,6 +26,7 @@
 #include "tools/cli_args.hpp"
 #include "tools/commands.hpp"
 #include "tools/mpi_ranks.hpp"
+#include "tools/parallel_for.hpp"
 #include "tools/progress.hpp"
 #include "tools/ship_checkpoint.hpp"
 #include "tools/ship_outputs.hpp"
@@ -404,43 +404,36 @@ int cmd_rao(const std::vector<std::string>& argv) {
     say("resuming: " + std::to_string(rows.size()) + " frequencies already done");
   }
   std::mutex lock;
-  std::atomic<std::size_t> next{0};
   std::vector<std::string> failures;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < pending.size(); i = next++) {
-      const double w = pending[i];
-      try {
-        const RaoRow r = run_frequency(setup, w, out / rao_frequency_folder(w), progress_every,
-                                       [&](const std::string& m) {
-                                         std::lock_guard<std::mutex> g(lock);
-                                         say(m);
-                                       });
-        std::lock_guard<std::mutex> g(lock);
-        rows[w] = r;
-        if (ranks.rank() == 0) write_rao_csv(out / "rao.csv", rows);
-        std::ostringstream m;
-        m << "omega " << w << " rad/s: roll " << r.roll << " deg/m, heave " << r.heave
-          << " m/m, mean roll " << r.mean_roll << " deg" << (r.steady ? "" : " (NOT steady)");
-        // A roll at omega / 2 beyond a tenth of the one at omega: say so (parametric roll).
-        if (r.roll_half > 0.1 * r.roll * 0.5 * scenario.waves.height) {
-          m << ", roll at omega/2 " << r.roll_half << " deg (parametric?)";
-        }
-        m << " [" << rows.size() << "/" << omegas.size() << "]";
-        say(m.str());
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> g(lock);
-        std::ostringstream m;
-        m << "omega " << w << " rad/s failed: " << e.what();
-        failures.push_back(m.str());
-        say(m.str());
-        std::ofstream(out / rao_frequency_folder(w) / "error.txt") << e.what() << "\n";
+  parallel_for(pending.size(), threads, [&](std::size_t i) {
+    const double w = pending[i];
+    try {
+      const RaoRow r = run_frequency(setup, w, out / rao_frequency_folder(w), progress_every,
+                                     [&](const std::string& m) {
+                                       std::lock_guard<std::mutex> g(lock);
+                                       say(m);
+                                     });
+      std::lock_guard<std::mutex> g(lock);
+      rows[w] = r;
+      if (ranks.rank() == 0) write_rao_csv(out / "rao.csv", rows);
+      std::ostringstream m;
+      m << "omega " << w << " rad/s: roll " << r.roll << " deg/m, heave " << r.heave
+        << " m/m, mean roll " << r.mean_roll << " deg" << (r.steady ? "" : " (NOT steady)");
+      // A roll at omega / 2 beyond a tenth of the one at omega: say so (parametric roll).
+      if (r.roll_half > 0.1 * r.roll * 0.5 * scenario.waves.height) {
+        m << ", roll at omega/2 " << r.roll_half << " deg (parametric?)";
       }
+      m << " [" << rows.size() << "/" << omegas.size() << "]";
+      say(m.str());
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> g(lock);
+      std::ostringstream m;
+      m << "omega " << w << " rad/s failed: " << e.what();
+      failures.push_back(m.str());
+      say(m.str());
+      std::ofstream(out / rao_frequency_folder(w) / "error.txt") << e.what() << "\n";
     }
-  };
-  std::vector<std::thread> pool;
-  for (int k = 0; k < std::min<int>(threads, static_cast<int>(pending.size())); ++k)
-    pool.emplace_back(worker);
-  for (auto& th : pool) th.join();
+  });
   const long failed = ranks.sum(static_cast<long>(failures.size()));  // (waits for every rank)
   if (ranks.rank() == 0) {
     if (ranks.size() > 1) rows = finished();  // the other ranks' frequencies too
