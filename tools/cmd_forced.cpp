@@ -244,6 +244,10 @@ int cmd_forced(const std::vector<std::string>& argv) {
       fs::create_directories(dir);
       const auto model = coupling::make_floodwater(setup, setup.equilibrium.x, {});
       const auto columns = model->output_columns();
+      if (i == 0) {
+        std::lock_guard<std::mutex> g(lock);
+        if (const auto line = model->describe(); !line.empty()) say(line);
+      }
       ShipOutputs files(dir, columns);
       std::vector<coupling::ShipMotionSample> samples;
       const auto wall = std::chrono::steady_clock::now();
@@ -273,7 +277,9 @@ int cmd_forced(const std::vector<std::string>& argv) {
       m << std::setprecision(4) << "omega " << w << " rad/s: roll moment " << r.moment
         << " N m per " << (dof == seakeeping::Roll ? "deg" : "m") << " at " << r.moment_phase
         << " deg; free surface " << r.free_surface / 1e6 << " MN m/deg of apparent heel at "
-        << r.free_surface_phase << " deg [" << rows.size() << "/" << omegas.size() << "]";
+        << r.free_surface_phase << " deg, wall "
+        << std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count() << " s ["
+        << rows.size() << "/" << omegas.size() << "]";
       say(m.str());
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> g(lock);
