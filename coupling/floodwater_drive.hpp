@@ -19,7 +19,10 @@ namespace seaflood::coupling {
 // apparent gravity by 1.6 to 3.5 deg per metre of wave amplitude on prr1-like between 0.65
 // and 0.95 rad/s, beside a roll of 0.2 to 1.2 deg/m
 // (docs/validation/cfd-coupling.md). The quasi-static model keeps the surface level with the
-// earth's gravity and so answers phi alone.
+// earth's gravity and so answers phi alone. How far phi_a is the whole drive was measured with
+// `seaflood forced` on the prr1-like hold: roll and sway of the same phi_a give the same M_fs
+// below and at its first mode (within 2%), 2.6 times apart above it (0.95 rad/s), where the
+// roll's acceleration varying over the water's depth matters (docs/validation/cfd-coupling.md).
 //
 // The free surface's moment is what the floodwater's roll moment M holds beyond that of the
 // same water frozen, as point masses moving with the ship (as the coupling's mass partition
