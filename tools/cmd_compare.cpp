@@ -161,13 +161,7 @@ std::vector<DriveRow> analyse_drives(const fs::path& dir) {
     row.omega_e = has_e ? table.columns[1][i] : row.omega;
     const auto m = read_motion_columns(f / "motions.csv", {"sway", "heave", "roll_deg", "wave_m"});
     const auto l = read_motion_columns(f / "loads.csv", {"roll_floodwater_Nm"});
-    std::vector<std::string> parts;
-    for (const auto& c : read_csv_header(f / "flooding.csv")) {
-      const std::string suffix = ".mass_kg";
-      if (c.size() > suffix.size() &&
-          c.compare(c.size() - suffix.size(), suffix.size(), suffix) == 0)
-        parts.push_back(c.substr(0, c.size() - suffix.size()));
-    }
+    const auto parts = flooding_compartments(read_csv_header(f / "flooding.csv"));
     std::vector<std::string> names;
     for (const auto& p : parts)
       for (const char* q : {".mass_kg", ".yc_m", ".zc_m"}) names.push_back(p + q);

@@ -129,20 +129,14 @@ ForcedRow fit_forced(const std::vector<coupling::ShipMotionSample>& samples,
   }
   r.wave = motion;  // (the reference: amplitudes per unit of the motion, phases to it)
   const double end = r.t.back(), start = end - periods * 2.0 * std::numbers::pi / f.omega;
-  // Each compartment's mass and centroid columns (flooding_columns: <name>.mass_kg, .yc_m, .zc_m).
   auto column = [&](const std::string& name) {
     return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) -
                                     columns.begin());
   };
   std::vector<coupling::CompartmentWaterSeries> waters;
-  const std::string suffix = ".mass_kg";
-  for (const auto& name : columns) {
-    if (name.size() <= suffix.size() ||
-        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
-      continue;
-    const std::string part = name.substr(0, name.size() - suffix.size());
-    const std::size_t m = column(name), y = column(part + ".yc_m"), z = column(part + ".zc_m");
-    if (y == columns.size() || z == columns.size()) continue;
+  for (const auto& part : flooding_compartments(columns)) {
+    const std::size_t m = column(part + ".mass_kg"), y = column(part + ".yc_m"),
+                      z = column(part + ".zc_m");
     coupling::CompartmentWaterSeries w;
     for (const auto& s : samples) {
       w.mass.push_back(s.floodwater[m]);

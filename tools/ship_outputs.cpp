@@ -82,6 +82,22 @@ std::string rao_frequency_folder(double omega) {
   return s.str();
 }
 
+std::vector<std::string> flooding_compartments(const std::vector<std::string>& header) {
+  auto has = [&](const std::string& name) {
+    return std::find(header.begin(), header.end(), name) != header.end();
+  };
+  const std::string suffix = ".mass_kg";
+  std::vector<std::string> names;
+  for (const auto& c : header) {
+    if (c.size() <= suffix.size() ||
+        c.compare(c.size() - suffix.size(), suffix.size(), suffix) != 0)
+      continue;
+    const std::string name = c.substr(0, c.size() - suffix.size());
+    if (has(name + ".yc_m") && has(name + ".zc_m")) names.push_back(name);
+  }
+  return names;
+}
+
 std::vector<std::string> read_csv_header(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw core::InputError(file.string(), 0, "", "cannot read");

@@ -40,6 +40,10 @@ MotionSeries read_motion_columns(const std::filesystem::path& motions_csv,
 // The folder of one frequency of a `seaflood rao` sweep: omega_<w with 4 decimals>.
 std::string rao_frequency_folder(double omega);
 
+// The compartments of a flooding.csv header: the names <c> with <c>.mass_kg, <c>.yc_m and
+// <c>.zc_m columns (quasi_static_flooding.hpp: flooding_columns), in the header's order.
+std::vector<std::string> flooding_compartments(const std::vector<std::string>& header);
+
 // The column names of a CSV file's first line (throws core::InputError when unreadable).
 std::vector<std::string> read_csv_header(const std::filesystem::path& csv);
 
