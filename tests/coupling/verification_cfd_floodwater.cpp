@@ -18,7 +18,7 @@
 #include "ns/solver.hpp"
 #include "seakeeping/hull.hpp"
 #include "seakeeping/hydrostatics.hpp"
-#include "tests/ns/sloshing_reference.hpp"
+#include "tests/ns/sloshing_roll_reference.hpp"
 
 namespace fs = std::filesystem;
 using namespace seaflood::coupling;
@@ -194,30 +194,24 @@ TEST(CfdFloodwater, HeavingTankLoadSplitsIntoTheWeightAndTheWatersInertia) {
   EXPECT_GT(r.max_amplitude, 0.01);  // it did heave
 }
 
-// The floodwater driven by the ship's sway: the tank of Liu and Lin (2008; 0.57 m across,
-// 0.15 m of water, thesis Sec. 7.2) as a compartment 0.04 m long, swayed as y = -a sin(w t)
-// from rest (fluid at rest in the tank at t = 0), upright, below its first sloshing mode w1
-// (w = 0.583 w1, a = 5 mm, the non-resonant case) and above it (1.4 w1, a = 2 mm). The
-// free surface's roll moment about O (0.25 m above the still surface: the water's whole
-// moment less that of the same water frozen, floodwater_drive.hpp), set against the heel of
-// the apparent gravity a_y / g, must be the linear potential solution's
-// (tests/ns/sloshing_reference.hpp, the same transient from rest included, both fitted over
-// the same last two periods): magnitude within 5% and phase within 5 deg. Measured on 2 cm
-// cells: -0.5% and -0.1 deg below, -0.9% and -0.3 deg above (on 1 cm cells -2.1% and +0.5 deg,
-// -2.7% and -0.3 deg: 28 times the cost); the VOF's elevation in this tank is within 5% of the
-// linear solution over 2 s on 5 mm cells (tests/ns/validation_sloshing.cpp). The
-// linear solution is in phase with the apparent heel below the mode (4.6 N m/rad in the
-// steady state, against rho g i = 6.06 in the quasi-static limit: the lateral sloshing
-// force's moment about O, above the water, takes part of it) and above it (11.4). A frame
-// acceleration of the wrong sign puts the phase 180 deg off; the frozen water's moment left in
-// (its rigid inertia, m g (z_c - z_O) = -10.9 N m/rad of apparent heel) would turn the phase
-// by 180 deg below the mode and cut the magnitude by 79% above it.
-TEST(CfdFloodwater, SwayedTankAnswersTheApparentHeelAsLinearSloshingTheory) {
-  seaflood::test::SloshingTank tank;
-  tank.gravity = 9.81;
-  const double w1 = seaflood::test::natural_frequency(1, tank);
-  const double width = 0.04, bottom = 0.1, draft = 0.5, rho = 1000.0;
-  const double z_o = draft - (bottom + tank.depth);  // O above the still surface
+namespace {
+
+// The tank of Liu and Lin (2008; 0.57 m across, 0.15 m of water, thesis Sec. 7.2) as the one
+// compartment of a CFD floodwater model, `width` m long along x, its bottom 0.1 m above the
+// baseline and O (the design draft, 0.5 m) 0.25 m above its still surface, moved by `motion`
+// from rest for `end` s on `cell` m cells. Returns the free surface's moment per apparent heel
+// (floodwater_drive.hpp, fitted over the last two periods at w) of the CFD and of the linear
+// potential solution (tests/ns/sloshing_roll_reference.hpp, the same motion from rest), each
+// against the same water frozen as a rigid body: its weight turned with the roll and its
+// whole inertia about O (the second moment of the rectangle, not of a point mass).
+struct TankDrive {
+  FloodwaterDrive cfd, linear;
+};
+TankDrive liu_lin_tank_drive(double omega, double end, double cell, double width,
+                             const std::function<ShipKinematics(double)>& motion) {
+  seaflood::test::RolledTank tank;
+  const double bottom = 0.1, draft = 0.5;
+  tank.axis_height = draft - (bottom + tank.depth);
   Compartments cs;
   cs.file = "liu-lin-tank (test)";
   Compartment c;
@@ -226,29 +220,102 @@ TEST(CfdFloodwater, SwayedTankAnswersTheApparentHeelAsLinearSloshingTheory) {
                      {0.5 * width, 0.5 * tank.length, bottom + 0.30});
   c.floodable_volume = volume(c.shape);
   cs.compartments.push_back(c);
-  const double cell = 0.02;
+  CfdFloodwaterOptions o;
+  o.domain.cell = cell;
+  o.coupling_step = 0.005;
+  o.design_draft = draft;
+  o.gravity = tank.gravity;
+  o.fluids.water_density = tank.density;
+  o.time_step.courant_limit = 0.5;
+  o.time_step.max_step = 2e-3;
+  const double mass = tank.density * tank.length * width * tank.depth;
+  CfdFloodwater cfd(cs, {mass / tank.density}, o);
+  const auto cols = cfd.output_columns();
+  auto column = [&](const std::string& name) {
+    const auto at = std::find(cols.begin(), cols.end(), name);
+    EXPECT_NE(at, cols.end()) << name;
+    return static_cast<std::size_t>(at - cols.begin());
+  };
+  const std::size_t hydrostatic = column("floodwater.roll_hydrostatic_Nm"),
+                    dynamic = column("floodwater.roll_dynamic_Nm"), zc = column("T.zc_m");
+  auto tank_motion = [&](double t) {
+    const ShipKinematics k = motion(t);
+    return seaflood::test::TankMotion{k.a[Sway], k.x[Roll], k.a[Roll]};
+  };
+  seaflood::test::ModalSloshing linear(tank, tank_motion);
+  FloodwaterDriveRecord got, exact;
+  cfd.start(0.0, motion(0.0));
+  Eigen::VectorXd none;
+  double centroid = 0.0;
+  for (int n = 0; (n + 1) * o.coupling_step < end + 1e-9; ++n) {
+    const double t0 = n * o.coupling_step, t1 = (n + 1) * o.coupling_step;
+    cfd.advance(t0, motion(t0), t1, motion(t1));
+    linear.advance_to(t1);
+    const auto m = motion(t1);
+    const auto out = cfd.outputs(t1, m.x, none);
+    centroid = out[zc];
+    for (FloodwaterDriveRecord* r : {&got, &exact}) {
+      r->t.push_back(t1);
+      r->wave.push_back(1.0 * std::sin(omega * t1));  // (a unit reference signal)
+      r->sway.push_back(m.x[Sway]);
+      r->heave.push_back(0.0);
+      r->roll.push_back(m.x[Roll]);
+      r->moment.push_back(r == &exact ? width * linear.roll_moment()
+                                      : out[hydrostatic] + out[dynamic]);
+    }
+  }
+  // The rigid water: mass, first and second moments about O (y, z from O).
+  const double zo = tank.axis_height, h = tank.depth, L = tank.length;
+  const double second =
+      tank.density * width *
+      (L * L * L * h / 12.0 + L * (std::pow(-zo, 3) - std::pow(-h - zo, 3)) / 3.0);
+  got.frozen = {mass, 0.0, mass * (centroid - draft), second};
+  got.centroid_height = centroid - draft;
+  exact.frozen = {mass, 0.0, -mass * (0.5 * h + zo), second};
+  exact.centroid_height = -(0.5 * h + zo);
+  const double period = 2.0 * std::numbers::pi / omega;
+  return {floodwater_drive(got, omega, end - 2.0 * period, end, tank.gravity),
+          floodwater_drive(exact, omega, end - 2.0 * period, end, tank.gravity)};
+}
+
+void expect_drive_as_linear_theory(const TankDrive& d, const char* what, double ratio, double cell,
+                                   double limit) {
+  const double deg = 180.0 / std::numbers::pi;
+  std::printf(
+      "%s tank at %.3f w1, %.0f mm cells: free-surface moment %.4g N m/rad of apparent heel at "
+      "%.1f deg, linear theory %.4g at %.1f deg (%+.1f%%)\n",
+      what, ratio, 1e3 * cell, d.cfd.free_surface_per_heel, d.cfd.free_surface_phase * deg,
+      d.linear.free_surface_per_heel, d.linear.free_surface_phase * deg,
+      100.0 * (d.cfd.free_surface_per_heel / d.linear.free_surface_per_heel - 1.0));
+  EXPECT_NEAR(d.cfd.free_surface_per_heel / d.linear.free_surface_per_heel, 1.0, limit) << ratio;
+  EXPECT_LT(std::abs(std::remainder(d.cfd.free_surface_phase - d.linear.free_surface_phase,
+                                    2.0 * std::numbers::pi)),
+            5.0 / deg)
+      << ratio;
+}
+
+}  // namespace
+
+// The floodwater driven by the ship's sway: the tank of Liu and Lin as a compartment
+// (liu_lin_tank_drive), swayed as y = -a sin(w t) from rest (fluid at rest in the tank at
+// t = 0), upright, below its first sloshing mode w1 (w = 0.583 w1, a = 5 mm, the non-resonant
+// case) and above it (1.4 w1, a = 2 mm). The free surface's roll moment about O set against
+// the heel of the apparent gravity a_y / g must be the linear potential solution's, the same
+// transient from rest included, both fitted over the same last two periods: magnitude within
+// 5% and phase within 5 deg. Measured on 2 cm cells: -0.5% and -0.1 deg below, -0.9% and
+// -0.3 deg above (on 1 cm cells -2.1% and +0.5 deg, -2.7% and -0.3 deg: 28 times the cost);
+// the VOF's elevation in this tank is within 5% of the linear solution over 2 s on 5 mm cells
+// (tests/ns/validation_sloshing.cpp). The linear solution is in phase with the apparent heel
+// below the mode (4.6 N m/rad in the steady state, against rho g i = 6.06 in the quasi-static
+// limit: the lateral sloshing force's moment about O, above the water, takes part of it) and
+// above it (11.4). A frame acceleration of the wrong sign puts the phase 180 deg off; the
+// frozen water's moment left in (its rigid inertia, m g (z_c - z_O) = -10.9 N m/rad of
+// apparent heel) would turn the phase by 180 deg below the mode and cut the magnitude by 79%
+// above it.
+TEST(CfdFloodwater, SwayedTankAnswersTheApparentHeelAsLinearSloshingTheory) {
+  const double w1 = 6.0578, cell = 0.02;
   for (const double ratio : {0.583, 1.4}) {
-    tank.omega = ratio * w1;
-    tank.amplitude = ratio < 1.0 ? 0.005 : 0.002;
-    CfdFloodwaterOptions o;
-    o.domain.cell = cell;
-    o.coupling_step = 0.005;
-    o.design_draft = draft;
-    o.gravity = tank.gravity;
-    o.fluids.water_density = rho;
-    o.time_step.courant_limit = 0.5;
-    o.time_step.max_step = 2e-3;
-    const double mass = rho * tank.length * width * tank.depth;
-    CfdFloodwater cfd(cs, {mass / rho}, o);
-    const auto cols = cfd.output_columns();
-    auto column = [&](const std::string& name) {
-      const auto at = std::find(cols.begin(), cols.end(), name);
-      EXPECT_NE(at, cols.end()) << name;
-      return static_cast<std::size_t>(at - cols.begin());
-    };
-    const std::size_t hydrostatic = column("floodwater.roll_hydrostatic_Nm"),
-                      dynamic = column("floodwater.roll_dynamic_Nm"), zc = column("T.zc_m");
-    const double w = tank.omega, a = tank.amplitude;
+    const double w = ratio * w1, a = ratio < 1.0 ? 0.005 : 0.002;
     auto motion = [&](double t) {
       ShipKinematics m;
       m.x[Sway] = -a * std::sin(w * t);
@@ -257,47 +324,51 @@ TEST(CfdFloodwater, SwayedTankAnswersTheApparentHeelAsLinearSloshingTheory) {
       return m;
     };
     const double period = 2.0 * std::numbers::pi / w;
-    const double end = ratio < 1.0 ? 3.0 * period : 6.0 * period;
-    FloodwaterDriveRecord got, exact;
-    cfd.start(0.0, motion(0.0));
-    Eigen::VectorXd none;
-    double centroid = 0.0;
-    for (int n = 0; (n + 1) * o.coupling_step < end + 1e-9; ++n) {
-      const double t0 = n * o.coupling_step, t1 = (n + 1) * o.coupling_step;
-      cfd.advance(t0, motion(t0), t1, motion(t1));
-      const auto m = motion(t1);
-      const auto out = cfd.outputs(t1, m.x, none);
-      centroid = out[zc];
-      // The exact total: the free surface's moment plus the rigid water's inertia about O.
-      const double rigid = mass * -(0.5 * tank.depth + z_o) * m.a[Sway];
-      const double linear =
-          width * seaflood::test::sloshing_free_surface_roll_moment(t1, z_o, tank, rho) + rigid;
-      for (FloodwaterDriveRecord* r : {&got, &exact}) {
-        r->t.push_back(t1);
-        r->wave.push_back(m.x[Sway]);  // (per metre of sway amplitude)
-        r->sway.push_back(m.x[Sway]);
-        r->heave.push_back(0.0);
-        r->roll.push_back(0.0);
-        r->moment.push_back(r == &exact ? linear : out[hydrostatic] + out[dynamic]);
-      }
-    }
-    got.frozen = {mass, 0.0, mass * (centroid - draft), 0.0};
-    exact.frozen = {mass, 0.0, -mass * (0.5 * tank.depth + z_o), 0.0};
-    const auto g = floodwater_drive(got, w, end - 2.0 * period, end, tank.gravity);
-    const auto e = floodwater_drive(exact, w, end - 2.0 * period, end, tank.gravity);
-    const double deg = 180.0 / std::numbers::pi;
-    std::printf(
-        "swayed tank at %.3f w1, %.0f mm cells: free-surface moment %.4g N m/rad of apparent heel "
-        "at %.1f deg, linear theory %.4g at %.1f deg (%+.1f%%)\n",
-        ratio, 1e3 * cell, g.free_surface_per_heel, g.free_surface_phase * deg,
-        e.free_surface_per_heel, e.free_surface_phase * deg,
-        100.0 * (g.free_surface_per_heel / e.free_surface_per_heel - 1.0));
-    EXPECT_LT(std::abs(e.free_surface_phase), 20.0 / deg) << ratio;  // (the theory, in phase)
-    EXPECT_NEAR(g.free_surface_per_heel / e.free_surface_per_heel, 1.0, 0.05) << ratio;
-    EXPECT_LT(std::abs(std::remainder(g.free_surface_phase - e.free_surface_phase,
-                                      2.0 * std::numbers::pi)),
-              5.0 / deg)
-        << ratio;
+    const TankDrive d =
+        liu_lin_tank_drive(w, ratio < 1.0 ? 3.0 * period : 6.0 * period, cell, 0.04, motion);
+    EXPECT_LT(std::abs(d.linear.free_surface_phase), 20.0 * std::numbers::pi / 180.0)
+        << ratio;  // (the theory, in phase)
+    expect_drive_as_linear_theory(d, "swayed", ratio, cell, 0.05);
+  }
+}
+
+// The floodwater driven by the ship's roll: the same tank rolled about O (0.25 m above its
+// still surface) as phi = phi_a r(t) sin(w t), r ramping from 0 to 1 over the first period as
+// 3 s^2 - 2 s^3 (no rate at t = 0: a tank already turning would hold water in rigid rotation,
+// which the potential solution has not), below the mode (0.583 w1, phi_a = 0.01 rad, 4
+// periods) and above it (1.4 w1, 0.004 rad, 6 periods), on 1 cm cells one cell long: the
+// magnitude within 10%, the phase within 5 deg. This checks the frame's angular acceleration,
+// gravity turned with the roll and the load's moment arms about O, which the swayed tank
+// leaves out. The roll's own modal forcing (psi_n in tests/ns/sloshing_roll_reference.hpp)
+// and the water's rotational inertia, less than the frozen solid's, make the moment per
+// apparent heel unlike the sway's: in the steady state 86.8 N m/rad per metre of width against
+// the sway's 114.7 below the mode (32% apart), 416 against 285 above it (46%); the water
+// frozen as a point mass instead of a body would put its own inertia m (L^2 + h^2) / 12 into
+// M_fs, 0.61 and 0.31 times the linear M_fs there. Measured: -12.7% and -0.1 deg below, +5.5% and
+// 0.0 deg above on 2 cm cells; -6.7% and +0.5 deg, +2.2% and 0.0 deg on 1 cm; -4.2% and
+// +3.5 deg, +0.5% and +0.2 deg on 5 mm (17 times the cost of 1 cm): the CFD converges on the
+// theory, at about first order below the mode, where the surface's moment is 0.39 times the
+// rigid water's it is the difference from.
+TEST(CfdFloodwater, RolledTankAnswersTheApparentHeelAsLinearSloshingTheory) {
+  const double w1 = 6.0578, cell = 0.01;
+  for (const double ratio : {0.583, 1.4}) {
+    const double w = ratio * w1, amplitude = ratio < 1.0 ? 0.01 : 0.004;
+    const double period = 2.0 * std::numbers::pi / w;
+    auto motion = [&](double t) {
+      const double s = std::min(t / period, 1.0);
+      const double r = s * s * (3.0 - 2.0 * s);
+      const double dr = t < period ? 6.0 * s * (1.0 - s) / period : 0.0;
+      const double ddr = t < period ? (6.0 - 12.0 * s) / (period * period) : 0.0;
+      const double sn = std::sin(w * t), cs = std::cos(w * t);
+      ShipKinematics m;
+      m.x[Roll] = amplitude * r * sn;
+      m.v[Roll] = amplitude * (dr * sn + r * w * cs);
+      m.a[Roll] = amplitude * (ddr * sn + 2.0 * dr * w * cs - r * w * w * sn);
+      return m;
+    };
+    const TankDrive d =
+        liu_lin_tank_drive(w, ratio < 1.0 ? 4.0 * period : 6.0 * period, cell, cell, motion);
+    expect_drive_as_linear_theory(d, "rolled", ratio, cell, 0.10);
   }
 }
 
