@@ -10,10 +10,13 @@ namespace seaflood::coupling {
 namespace {
 
 // Sums of the tetrahedra (r, p0, p_{k-1}, p_k) over a fan of each clipped face, with the
-// points taken relative to the reference point r: 6 V and 6 V times 4 x the centroid.
+// points taken relative to the reference point r: 6 V, 6 V times 4 x the centroid, and
+// 120 times the second moment, the integral of q q^T dV (for a tetrahedron on the origin with
+// vertices a, b, c and signed volume V: (V / 20) (a a^T + b b^T + c c^T + s s^T), s = a + b + c).
 struct VolumeSums {
   double six_volume = 0.0;
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
 };
 
 // Streams the vertices of one (clipped, hence convex) face polygon into its fan.
@@ -27,7 +30,10 @@ class FaceFan {
     } else if (count_ >= 2) {
       const double d = first_.dot(previous_.cross(q));
       sums_.six_volume += d;
-      sums_.moment += d * (first_ + previous_ + q);
+      const Eigen::Vector3d sum = first_ + previous_ + q;
+      sums_.moment += d * sum;
+      sums_.second += d * (first_ * first_.transpose() + previous_ * previous_.transpose() +
+                           q * q.transpose() + sum * sum.transpose());
     }
     previous_ = q;
     ++count_;
@@ -76,6 +82,16 @@ VolumeSums whole_body(const ConvexPolyhedron& poly, const Eigen::Vector3d& r) {
     for (int k : face) fan.add(poly.vertices[k]);
   }
   return sums;
+}
+
+// The inertia tensor of the volume about its centroid per unit density, integral of
+// (|p|^2 I - p p^T) dV with p from the centroid (m^5), from the sums about r.
+Eigen::Matrix3d volume_inertia(const VolumeSums& sums) {
+  if (!(sums.six_volume > 0.0)) return Eigen::Matrix3d::Zero();
+  const double v = sums.six_volume / 6.0;
+  const Eigen::Vector3d d = sums.moment / (4.0 * sums.six_volume);  // centroid from r
+  const Eigen::Matrix3d s = sums.second / 120.0 - v * d * d.transpose();
+  return s.trace() * Eigen::Matrix3d::Identity() - s;
 }
 
 }  // namespace
@@ -140,6 +156,7 @@ WaterBody water_below(const ConvexPolyhedron& poly, const Eigen::Vector3d& up, d
     const auto sums = whole_body(poly, mean);
     w.volume = sums.six_volume / 6.0;
     if (w.volume > 0.0) w.centroid = mean + sums.moment / (4.0 * sums.six_volume);
+    w.volume_inertia = volume_inertia(sums);
     return w;
   }
 
@@ -189,6 +206,7 @@ WaterBody water_below(const ConvexPolyhedron& poly, const Eigen::Vector3d& up, d
 
   w.volume = std::max(0.0, vol.six_volume / 6.0);
   if (vol.six_volume > 0.0) w.centroid = r + vol.moment / (4.0 * vol.six_volume);
+  w.volume_inertia = volume_inertia(vol);
   const double area = 0.5 * surf.two_area;
   if (area > 0.0) {
     w.surface_area = area;

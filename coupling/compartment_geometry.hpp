@@ -1,5 +1,5 @@
 // Compartment geometry: convex polyhedra in ship axes and the water body below a plane of
-// any orientation (volume, centroid, free surface and its second moment), with the inverse.
+// any orientation (volume, centroid, inertia, free surface), with the inverse.
 #pragma once
 
 #include <Eigen/Core>
@@ -44,6 +44,11 @@ struct WaterBody {
   // rectangle L x B (x by y): (0, 0) = L B^3 / 12 (the i_T of the free-surface correction),
   // (1, 1) = B L^3 / 12, (2, 2) their sum.
   Eigen::Matrix3d surface_inertia = Eigen::Matrix3d::Zero();
+  // The body's inertia tensor per unit density about its centroid, integral of
+  // (|p|^2 I - p p^T) dV with p the offset from the centroid, m^5: times the density, the
+  // frozen water's own moments of inertia. For a box L x B x H (x by y by z): (0, 0) =
+  // L B H (B^2 + H^2) / 12, its roll inertia.
+  Eigen::Matrix3d volume_inertia = Eigen::Matrix3d::Zero();
 };
 
 // up: unit earth vertical in ship axes; level: height of the plane along up. The free

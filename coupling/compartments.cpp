@@ -165,6 +165,7 @@ WaterBody floodwater_below(const Compartment& c, const Eigen::Vector3d& up, doub
   w.volume *= c.permeability;
   w.surface_area *= c.permeability;
   w.surface_inertia *= c.permeability;
+  w.volume_inertia *= c.permeability;
   return w;
 }
 

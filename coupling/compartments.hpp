@@ -20,7 +20,7 @@ struct Compartment {
 };
 
 // The floodwater of a compartment below the plane up . p = level: water_below of its shape
-// with the volume, the free-surface area and the free-surface inertia scaled by the
+// with the volume, the inertia, the free-surface area and the free-surface inertia scaled by the
 // permeability (so that d volume / d level = surface_area still holds); centroids as for
 // the empty shape.
 WaterBody floodwater_below(const Compartment& c, const Eigen::Vector3d& up, double level);

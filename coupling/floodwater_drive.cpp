@@ -7,6 +7,7 @@
 #include <string>
 
 #include "coupling/motion_analysis.hpp"
+#include "coupling/ship_frame.hpp"
 
 namespace seaflood::coupling {
 
@@ -61,6 +62,21 @@ FrozenWater frozen_water(const std::vector<double>& t, const std::vector<double>
     f.first_y += mass * ry;
     f.first_z += mass * rz;
     f.second += mass * (ry * ry + rz * rz);
+    if (c.compartment != nullptr && mass > 0.0) {
+      if (!(c.density > 0.0)) {
+        throw std::invalid_argument("frozen_water: compartment " + c.compartment->name +
+                                    " without a positive water density");
+      }
+      // The roll inertia about an axis along x is the same in ship and earth axes (a turn
+      // about x), so the body is taken in ship axes below the mean heel's level.
+      seakeeping::Vector5d pose = seakeeping::Vector5d::Zero();
+      pose(seakeeping::Roll) = heel;
+      const Eigen::Vector3d up = ShipFrame(pose, z_o).up();
+      const double volume = mass / c.density;
+      const WaterBody w =
+          floodwater_below(*c.compartment, up, level_for_floodwater(*c.compartment, up, volume));
+      f.second += c.density * w.volume_inertia(0, 0);
+    }
   }
   return f;
 }

@@ -4,6 +4,8 @@
 
 #include <vector>
 
+#include "coupling/compartments.hpp"
+
 namespace seaflood::coupling {
 
 // Physics. In the ship's axes the floodwater feels gravity and the frame's acceleration (the
@@ -19,26 +21,35 @@ namespace seaflood::coupling {
 // apparent gravity by 1.6 to 3.5 deg per metre of wave amplitude on prr1-like between 0.65
 // and 0.95 rad/s, beside a roll of 0.2 to 1.2 deg/m
 // (docs/validation/cfd-coupling.md). The quasi-static model keeps the surface level with the
-// earth's gravity and so answers phi alone. How far phi_a is the whole drive was measured with
-// `seaflood forced` on the prr1-like hold: roll and sway of the same phi_a give the same M_fs
-// below and at its first mode (within 2%), 2.6 times apart above it (0.95 rad/s), where the
-// roll's acceleration varying over the water's depth matters (docs/validation/cfd-coupling.md).
+// earth's gravity and so answers phi alone. phi_a is most of the drive, not all of it: a roll
+// also forces the sloshing modes through its acceleration varying over the water's depth and
+// the walls' turn, and the liquid turns less than a solid would (the linear theory of a
+// rectangular tank, tests/ns/sloshing_roll_reference.hpp; for the prr1-like hold's section the
+// roll's M_fs per apparent heel is 2% below the sway's at 0.3 rad/s and 8-12% below from 0.65
+// to 0.95 rad/s), and `seaflood forced` on the hold measures both
+// (docs/validation/cfd-coupling.md).
 //
 // The free surface's moment is what the floodwater's roll moment M holds beyond that of the
-// same water frozen, as point masses moving with the ship (as the coupling's mass partition
-// carries it, cfd_floodwater.hpp): linearised about the mean heel phi0, with each
-// compartment's water a point mass m_i at its mean centroid, arm (r_y, r_z) from O in
-// earth-aligned axes (turned by phi0),
-//   M_frozen = sum_i m_i [g r_z phi - r_z^2 phi'' - r_y^2 phi'' + r_z y'' - r_y z''],
+// same water frozen, a rigid body moving with the ship: linearised about the mean heel phi0,
+// each compartment's water a body of mass m_i at its mean centroid, arm (r_y, r_z) from O in
+// earth-aligned axes (turned by phi0), with its own roll inertia J_i about that centroid (the
+// water below a flat surface at its mean volume and phi0; 0 where the compartment's shape is
+// not given: a point mass),
+//   M_frozen = sum_i [m_i g r_z phi - (m_i (r_y^2 + r_z^2) + J_i) phi''
+//                     + m_i (r_z y'' - r_y z'')],
 // its weight turned with the roll and the moment of its rigid inertia about O (z the heave).
-// M_fs = M - M_frozen then holds the surface's tilt, the sloshing and the water that enters
-// and leaves. In the quasi-static limit of a closed tank M_fs = rho g i phi_a (i the surface's
-// second moment of area about its centreline): the free-surface effect at the apparent heel.
-// At higher frequency the tank's dynamics change it in magnitude and phase; for the moment
-// about a point O above the water the lateral sloshing force's arm matters as well: the linear
-// solution for a rectangular tank (tests/ns/sloshing_reference.hpp) falls from rho g i at
-// w -> 0 through zero below the first mode, where it turns to antiphase, and is back in phase
-// above the mode.
+// M_fs = M - M_frozen then holds the surface's tilt, the sloshing, the water that enters and
+// leaves and, in roll, how much less the liquid turns with its walls than a solid would
+// (the quasi-static model's water does not turn at all: its M_fs is (rho g i - sum J_i w^2)
+// phi). The J_i matter in roll alone: without them (point masses, as the coupling's mass
+// partition carries the water, cfd_floodwater.hpp) a forced roll of the prr1-like hold at
+// 0.95 rad/s seemed to drive 2.6 times less M_fs per apparent heel than a forced sway. In the
+// quasi-static limit of a closed tank M_fs = rho g i phi_a (i the surface's second moment of area
+// about its centreline): the free-surface effect at the apparent heel. At higher frequency the
+// tank's dynamics change it in magnitude and phase; for the moment about a point O above the water
+// the lateral sloshing force's arm matters as well: the linear solution for a rectangular tank
+// (tests/ns/sloshing_reference.hpp) falls from rho g i at w -> 0 through zero below the first mode,
+// where it turns to antiphase, and is back in phase above the mode.
 //
 // Numerics: each signal's response at w is its harmonic fit over (t_start, t_end]
 // (fit_harmonic_window, jointly with w / 2 as the RAO's fit is, so that a parametric roll at
@@ -46,20 +57,26 @@ namespace seaflood::coupling {
 // amplitude is divided by the wave's, every phase taken relative to phi_a.
 struct FrozenWater {
   // Over the compartments, of the window's mean water: sum m_i, sum m_i r_y, sum m_i r_z and
-  // sum m_i (r_y^2 + r_z^2) (kg, kg m, kg m^2), arms from O in earth-aligned axes.
+  // sum m_i (r_y^2 + r_z^2) + J_i, the roll inertia about O (kg, kg m, kg m^2), arms from O
+  // in earth-aligned axes.
   double mass = 0.0, first_y = 0.0, first_z = 0.0, second = 0.0;
 };
 
 // One compartment's water over a record (flooding.csv): mass (kg) and centroid in ship axes
-// (y, z from the baseline; m; NaN or any value where the mass is 0).
+// (y, z from the baseline; m; NaN or any value where the mass is 0); the compartment itself
+// (optional: without it the water is a point mass) and the water's density (kg/m^3) for its
+// own inertia.
 struct CompartmentWaterSeries {
   std::vector<double> mass, y, z;
+  const Compartment* compartment = nullptr;
+  double density = 0.0;
 };
 
-// The water of a record's window (t > start) as point masses, one per compartment at its mean
+// The water of a record's window (t > start) as rigid bodies, one per compartment at its mean
 // centroid, arms from O (z_o: its height above the baseline, the design draft) turned into
-// earth-aligned axes by the window's mean heel (roll in rad). A compartment dry for part of the
-// window counts as empty then.
+// earth-aligned axes by the window's mean heel (roll in rad), each with its own roll inertia
+// where its compartment is given. A compartment dry for part of the window counts as empty
+// then. Throws std::invalid_argument for a compartment given without a positive density.
 FrozenWater frozen_water(const std::vector<double>& t, const std::vector<double>& roll,
                          const std::vector<CompartmentWaterSeries>& compartments, double start,
                          double z_o);

@@ -148,13 +148,16 @@ std::vector<DriveRow> analyse_drives(const fs::path& dir) {
                                      : std::vector<std::string>{"periods_used"});
   std::vector<DriveRow> rows;
   std::optional<seakeeping::Hull> hull;  // read when the first record with floodwater is met
+  std::optional<coupling::Compartments> compartments;  // (for each water's own inertia)
   for (std::size_t i = 0; i < table.t.size(); ++i) {
     const fs::path f = dir / rao_frequency_folder(table.t[i]);
     if (!fs::exists(f / "flooding.csv") || !fs::exists(f / "loads.csv")) continue;
     if (!hull) {
       const fs::path resolved = dir / "resolved.toml";
       const toml::value parsed = core::parse_toml_file(resolved);
-      hull = seakeeping::read_hull(core::TomlTable(parsed, resolved.string()).string("hull"));
+      const core::TomlTable table(parsed, resolved.string());
+      hull = seakeeping::read_hull(table.string("hull"));
+      compartments = coupling::read_compartments(table.table("floodwater").path("compartments"));
     }
     DriveRow row;
     row.omega = table.t[i];
@@ -181,8 +184,11 @@ std::vector<DriveRow> analyse_drives(const fs::path& dir) {
     const double end = m.t.back();
     const double start = end - table.columns[0][i] * 2.0 * std::numbers::pi / row.omega_e;
     std::vector<coupling::CompartmentWaterSeries> waters;
-    for (std::size_t p = 0; p < parts.size(); ++p)
-      waters.push_back({w.columns[3 * p], w.columns[3 * p + 1], w.columns[3 * p + 2]});
+    for (std::size_t p = 0; p < parts.size(); ++p) {
+      const int c = compartments->index_of(parts[p]);
+      waters.push_back({w.columns[3 * p], w.columns[3 * p + 1], w.columns[3 * p + 2],
+                        c >= 0 ? &compartments->compartments[c] : nullptr, hull->water_density});
+    }
     r.frozen = coupling::frozen_water(r.t, r.roll, waters, start, hull->draft);
     if (!(r.frozen.mass > 0.0)) continue;  // no water in the window
     r.centroid_height = r.frozen.first_z / r.frozen.mass;

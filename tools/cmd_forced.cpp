@@ -116,7 +116,8 @@ void write_forced_csv(const fs::path& file, const std::map<double, ForcedRow>& r
 // The fit of a forced run's samples: the motion itself is the reference (per unit of it).
 ForcedRow fit_forced(const std::vector<coupling::ShipMotionSample>& samples,
                      const std::vector<std::string>& columns, const coupling::ForcedOscillation& f,
-                     double unit, double z_o, double gravity, int periods) {
+                     double unit, const coupling::ShipSetup& setup, int periods) {
+  const double z_o = setup.hull.draft, gravity = setup.hull.gravity;
   coupling::FloodwaterDriveRecord r;
   std::vector<double> motion;
   for (const auto& s : samples) {
@@ -138,6 +139,9 @@ ForcedRow fit_forced(const std::vector<coupling::ShipMotionSample>& samples,
     const std::size_t m = column(part + ".mass_kg"), y = column(part + ".yc_m"),
                       z = column(part + ".zc_m");
     coupling::CompartmentWaterSeries w;
+    const int c = setup.compartments ? setup.compartments->index_of(part) : -1;
+    if (c >= 0) w.compartment = &setup.compartments->compartments[c];
+    w.density = setup.hull.water_density;
     for (const auto& s : samples) {
       w.mass.push_back(s.floodwater[m]);
       w.y.push_back(s.floodwater[y]);
@@ -261,8 +265,7 @@ int cmd_forced(const std::vector<std::string>& argv) {
           say(m.str());
         }
       });
-      const ForcedRow r = fit_forced(samples, columns, f, unit, setup.hull.draft,
-                                     setup.hull.gravity, periods - ramp_periods);
+      const ForcedRow r = fit_forced(samples, columns, f, unit, setup, periods - ramp_periods);
       core::write_text_atomically(dir / "result.toml", result_toml(r, dof_name));
       std::lock_guard<std::mutex> g(lock);
       rows[w] = r;

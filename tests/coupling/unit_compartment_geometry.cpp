@@ -62,6 +62,29 @@ TEST(CompartmentGeometry, UprightBoxIsAreaTimesDepth) {
   EXPECT_NEAR(w.surface_inertia(2, 2), l * b * (l * l + b * b) / 12.0, 1e-14);
   EXPECT_NEAR(w.surface_inertia(0, 1), 0.0, 1e-14);
   EXPECT_NEAR(w.surface_inertia(0, 2), 0.0, 1e-14);
+  // The water's own inertia per unit density: the box L x B x h, e.g. roll L B h (B^2 + h^2) / 12.
+  const double v = l * b * h;
+  EXPECT_NEAR(w.volume_inertia(0, 0), v * (b * b + h * h) / 12.0, 1e-15);
+  EXPECT_NEAR(w.volume_inertia(1, 1), v * (l * l + h * h) / 12.0, 1e-15);
+  EXPECT_NEAR(w.volume_inertia(2, 2), v * (l * l + b * b) / 12.0, 1e-15);
+  EXPECT_NEAR(w.volume_inertia(0, 1), 0.0, 1e-15);
+  EXPECT_NEAR(w.volume_inertia(1, 2), 0.0, 1e-15);
+}
+
+// A right-triangle prism (legs a along y and c along z, length L): its roll inertia about the
+// centroid is L A (a^2 + c^2) / 18 (A = a c / 2), and the whole body's the same as the water
+// filling it.
+TEST(CompartmentGeometry, TriangularPrismInertiaIsTheHandValue) {
+  const double a = 0.6, c = 0.9, l = 1.5;
+  const auto prism = make_prism(-0.5, -0.5 + l, {{0.1, 0.2}, {0.1 + a, 0.2}, {0.1, 0.2 + c}});
+  const double area = 0.5 * a * c;
+  const auto whole = water_below(prism, kUp, 10.0);
+  EXPECT_NEAR(whole.volume_inertia(0, 0), l * area * (a * a + c * c) / 18.0, 1e-14);
+  // Product of inertia -integral (y - y_c)(z - z_c) dV = +L a^2 c^2 / 72 for this orientation.
+  EXPECT_NEAR(whole.volume_inertia(1, 2), l * a * a * c * c / 72.0, 1e-14);
+  EXPECT_NEAR(whole.volume_inertia(0, 1), 0.0, 1e-14);
+  EXPECT_NEAR(whole.volume_inertia(1, 0), whole.volume_inertia(0, 1), 1e-15);
+  EXPECT_NEAR(whole.volume_inertia(2, 1), whole.volume_inertia(1, 2), 1e-15);
 }
 
 TEST(CompartmentGeometry, OffCentreBoxInertiaIsAboutItsOwnCentroid) {
@@ -196,6 +219,15 @@ TEST(CompartmentGeometry, BelowAndAboveAddUpAtRandomPlanes) {
       EXPECT_NEAR(below.surface_area, above.surface_area, 1e-14);
       EXPECT_NEAR((below.surface_centroid - above.surface_centroid).norm(), 0.0, 1e-13);
       EXPECT_NEAR((below.surface_inertia - above.surface_inertia).norm(), 0.0, 1e-14);
+      // The inertias add about the whole body's centroid (the parallel-axis theorem).
+      auto about_whole = [&](const WaterBody& part) {
+        const Eigen::Vector3d d = part.centroid - whole.centroid;
+        return Eigen::Matrix3d(
+            part.volume_inertia +
+            part.volume * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
+      };
+      EXPECT_NEAR((about_whole(below) + about_whole(above) - whole.volume_inertia).norm(), 0.0,
+                  1e-14);
     }
   }
 }
@@ -215,6 +247,7 @@ TEST(CompartmentGeometry, RotatingBodyAndVerticalTogether) {
   EXPECT_NEAR((q * a.centroid - b.centroid).norm(), 0.0, 1e-14);
   EXPECT_NEAR(a.surface_area, b.surface_area, 1e-15);
   EXPECT_NEAR((q * a.surface_inertia * q.transpose() - b.surface_inertia).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((q * a.volume_inertia * q.transpose() - b.volume_inertia).norm(), 0.0, 1e-15);
 }
 
 // dV/dlevel = surface area: V(level) is the integral of the area (Simpson, the area being

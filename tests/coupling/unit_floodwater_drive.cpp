@@ -105,5 +105,29 @@ TEST(FloodwaterDrive, ALaggingSurfaceComesBackWithItsPhaseAndNoHeelIsRefused) {
   EXPECT_THROW(floodwater_drive(r, w, start, end, kG), std::invalid_argument);
 }
 
+// The frozen water of a box compartment (4 x 6 x 3 m, its floor 1 m above the baseline, O at
+// 5 m) holding 1.5 m of water upright: the point mass m r^2 about O plus, with the compartment
+// given, the water's own roll inertia m (B^2 + h^2) / 12; without a density it is refused.
+TEST(FloodwaterDrive, FrozenWaterCarriesEachCompartmentsOwnRollInertia) {
+  Compartment box;
+  box.name = "B";
+  box.shape = make_box({-2.0, 1.0, 1.0}, {2.0, 7.0, 4.0});
+  box.floodable_volume = volume(box.shape);
+  const double rho = 1025.0, depth = 1.5, mass = rho * 4.0 * 6.0 * depth;
+  const std::vector<double> t{0.0, 1.0, 2.0}, roll(3, 0.0);
+  CompartmentWaterSeries c{{mass, mass, mass}, {4.0, 4.0, 4.0}, {1.75, 1.75, 1.75}};
+  const double ry = 4.0, rz = 1.75 - 5.0;
+  const FrozenWater points = frozen_water(t, roll, {c}, -1.0, 5.0);
+  EXPECT_NEAR(points.second / (mass * (ry * ry + rz * rz)), 1.0, 1e-12);
+  c.compartment = &box;
+  c.density = rho;
+  const FrozenWater rigid = frozen_water(t, roll, {c}, -1.0, 5.0);
+  EXPECT_NEAR(rigid.second / (mass * (ry * ry + rz * rz + (36.0 + depth * depth) / 12.0)), 1.0,
+              1e-12);
+  EXPECT_NEAR(rigid.first_z, points.first_z, 1e-9);
+  c.density = 0.0;
+  EXPECT_THROW(frozen_water(t, roll, {c}, -1.0, 5.0), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace seaflood::coupling

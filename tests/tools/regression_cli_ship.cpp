@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -15,6 +16,7 @@
 
 #include "core/toml_reader.hpp"
 #include "tests/csv_table.hpp"
+#include "tests/ns/sloshing_roll_reference.hpp"
 #include "tests/scratch_dir.hpp"
 #include "tests/tools/cli_runner.hpp"
 
@@ -629,15 +631,21 @@ TEST(CliShip, InstantaneousCoefficientsStopWhereTheDatabaseEnds) {
 // `seaflood forced`: the intact ship's water (hold and double bottom, no opening) by CFD on
 // the coarse 1.5 m grid, forced in roll (1 deg) and in sway at 0.3 rad/s, below the hold's
 // first sloshing mode (0.82 rad/s on 0.4 m cells, docs/validation/cfd-coupling.md). The water
-// answers the heel of the apparent gravity whichever motion makes it: the sway's amplitude
-// g phi_a / w^2 = 1.86 m gives the apparent heel of the 1 deg roll (0.976 deg: the roll less
-// its acceleration at the water's height), and both free-surface moments per degree of it
-// must agree within 3% (measured 1.8%), in phase within 3 deg (-0.4 and -1.2 deg). Each must
-// be the hold's free-surface effect rho g i (16 m by 26.16 m at the water: 4.19 MN m/deg)
-// magnified as a tank is below its first mode, 1 / (1 - (w / w1)^2) = 1.15 for nearly all of
-// i (the first mode holds 96 / pi^4 of it), within 10% for the 1.5 m grid's staircase of the
-// hold's sides (measured +1.5% and -0.3%). The whole moment, the frozen water's left in
-// (mostly the weight of the water below O turned with the roll), would be 27% lower in both.
+// answers mostly the heel of the apparent gravity, whichever motion makes it: the sway's
+// amplitude g phi_a / w^2 = 1.86 m gives the apparent heel of the 1 deg roll (0.976 deg: the
+// roll less its acceleration at the water's height). The roll's free-surface moment per
+// degree of it must stand to the sway's as in the linear theory of a rectangular tank of the
+// hold's breadth and water depth (tests/ns/sloshing_roll_reference.hpp: 0.981, the roll's own
+// modal forcing and the liquid's smaller rotational inertia) within 4% (measured 0.963; the
+// full double bottom's liquid, left out of the theory, lowers the roll's by up to 1.5%, its
+// own inertia's moment), both in phase within 3 deg (-0.5 and -1.2 deg). Each must be the
+// hold's free-surface effect rho g i (16 m by 26.16 m at the water: 4.19 MN m/deg) magnified
+// as a tank is below its first mode, 1 / (1 - (w / w1)^2) = 1.15 for nearly all of i (the
+// first mode holds 96 / pi^4 of it), within 10% for the 1.5 m grid's staircase of the hold's
+// sides (measured -4.2% and -0.5%). The whole moment, the frozen water's left in (mostly the
+// weight of the water below O turned with the roll), would be 22% lower in roll and 28% in
+// sway; the water frozen as point masses (its own inertia left in M_fs) puts the roll's 5.7%
+// higher.
 TEST(CliShip, ForcedRollAndSwayGiveTheHoldsFreeSurfaceMomentPerApparentHeel) {
   const std::string forced = "forced " + kScen + "prr1-like-intact-with-water-rao-cfd.toml" +
                              kSmallDb + " --set floodwater.cfd.cell_m=1.5" +
@@ -671,13 +679,33 @@ TEST(CliShip, ForcedRollAndSwayGiveTheHoldsFreeSurfaceMomentPerApparentHeel) {
   const double fb = std::stod(b.at("free_surface_per_heel_Nm_per_deg"));
   EXPECT_NEAR(std::stod(a.at("apparent_heel_per_unit")), 0.976, 0.005);
   EXPECT_NEAR(std::stod(b.at("apparent_heel_per_unit")) * 1.86, 0.976, 0.005);
-  EXPECT_NEAR(fa / fb, 1.0, 0.03);
+  // The linear theory's ratio for the hold as a rectangle (its water's depth from its volume),
+  // each moment per the tool's apparent heel (whose centroid height counts the double bottom).
+  seaflood::test::RolledTank hold;
+  hold.length = 13.8629 + 12.3;
+  hold.depth = 2118.4323 / (16.0 * hold.length);  // the case's initial volume
+  hold.axis_height = 6.25 - (2.0 + hold.depth);   // O at the design draft; tank top 2.0 m
+  hold.gravity = 9.80665;
+  hold.density = 1025.0;
+  const double w = 0.3, theta = std::numbers::pi / 180.0, eta = 1.86;
+  const double roll_fs =
+      seaflood::test::steady_roll_moment(hold, w, 0.0, theta) -
+      seaflood::test::rigid_water_roll_moment(hold, {0.0, theta, -w * w * theta});
+  const double sway_fs = seaflood::test::steady_roll_moment(hold, w, eta, 0.0) -
+                         seaflood::test::rigid_water_roll_moment(hold, {-w * w * eta, 0.0, 0.0});
+  const double theory = (roll_fs / (std::stod(a.at("apparent_heel_per_unit")) * theta)) /
+                        std::abs(sway_fs / (w * w * eta / hold.gravity));
+  std::printf("forced hold at 0.3 rad/s: roll / sway M_fs per apparent heel %.4f, theory %.4f\n",
+              fa / fb, theory);
+  EXPECT_NEAR(fa / fb, theory, 0.04);
   EXPECT_LT(std::abs(std::stod(a.at("free_surface_phase_deg"))), 3.0);
   EXPECT_LT(std::abs(std::stod(b.at("free_surface_phase_deg"))), 3.0);
   const double breadth = 13.8629 + 12.3;  // hulls/prr1-like/compartments.toml, the hold
   const double rho_g_i =
       1025.0 * 9.80665 * 16.0 * std::pow(breadth, 3) / 12.0 * (std::numbers::pi / 180.0);
   const double magnified = rho_g_i / (1.0 - std::pow(0.3 / 0.82, 2));
+  std::printf("forced hold: roll %.4g, sway %.4g N m/deg, magnified rho g i %.4g\n", fa, fb,
+              magnified);
   EXPECT_NEAR(fa / magnified, 1.0, 0.10);
   EXPECT_NEAR(fb / magnified, 1.0, 0.10);
   // A case whose floodwater is not the CFD: refused by key, nothing run.
