@@ -333,9 +333,9 @@ TEST(CfdFloodwater, SwayedTankAnswersTheApparentHeelAsLinearSloshingTheory) {
 }
 
 // The floodwater driven by the ship's roll: the same tank rolled about O (0.25 m above its
-// still surface) as phi = phi_a r(t) sin(w t), r ramping from 0 to 1 over the first period as
+// still surface) as phi = phi_0 r(t) sin(w t), r ramping from 0 to 1 over the first period as
 // 3 s^2 - 2 s^3 (no rate at t = 0: a tank already turning would hold water in rigid rotation,
-// which the potential solution has not), below the mode (0.583 w1, phi_a = 0.01 rad, 4
+// which the potential solution has not), below the mode (0.583 w1, phi_0 = 0.01 rad, 4
 // periods) and above it (1.4 w1, 0.004 rad, 6 periods), on 1 cm cells one cell long: the
 // magnitude within 10%, the phase within 5 deg. This checks the frame's angular acceleration,
 // gravity turned with the roll and the load's moment arms about O, which the swayed tank
@@ -344,9 +344,9 @@ TEST(CfdFloodwater, SwayedTankAnswersTheApparentHeelAsLinearSloshingTheory) {
 // apparent heel unlike the sway's: in the steady state 86.8 N m/rad per metre of width against
 // the sway's 114.7 below the mode (32% apart), 416 against 285 above it (46%); the water
 // frozen as a point mass instead of a body would put its own inertia m (L^2 + h^2) / 12 into
-// M_fs, 0.61 and 0.31 times the linear M_fs there. Measured: -12.7% and -0.1 deg below, +5.5% and
+// M_fs, 0.61 and 0.31 times the linear M_fs there. Measured: -12.7% and 0.0 deg below, +5.5% and
 // 0.0 deg above on 2 cm cells; -6.7% and +0.5 deg, +2.2% and 0.0 deg on 1 cm; -4.2% and
-// +3.5 deg, +0.5% and +0.2 deg on 5 mm (17 times the cost of 1 cm): the CFD converges on the
+// +3.5 deg, +0.5% and +0.2 deg on 5 mm (74 s against 11 s): the CFD converges on the
 // theory, at about first order below the mode, where the surface's moment is 0.39 times the
 // rigid water's it is the difference from.
 TEST(CfdFloodwater, RolledTankAnswersTheApparentHeelAsLinearSloshingTheory) {
