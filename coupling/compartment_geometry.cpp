@@ -22,7 +22,8 @@ struct VolumeSums {
 // Streams the vertices of one (clipped, hence convex) face polygon into its fan.
 class FaceFan {
  public:
-  FaceFan(VolumeSums& sums, const Eigen::Vector3d& r) : sums_(sums), r_(r) {}
+  FaceFan(VolumeSums& sums, const Eigen::Vector3d& r, bool second = false)
+      : sums_(sums), r_(r), second_(second) {}
   void add(const Eigen::Vector3d& p) {
     const Eigen::Vector3d q = p - r_;
     if (count_ == 0) {
@@ -32,8 +33,10 @@ class FaceFan {
       sums_.six_volume += d;
       const Eigen::Vector3d sum = first_ + previous_ + q;
       sums_.moment += d * sum;
-      sums_.second += d * (first_ * first_.transpose() + previous_ * previous_.transpose() +
-                           q * q.transpose() + sum * sum.transpose());
+      if (second_) {
+        sums_.second += d * (first_ * first_.transpose() + previous_ * previous_.transpose() +
+                             q * q.transpose() + sum * sum.transpose());
+      }
     }
     previous_ = q;
     ++count_;
@@ -42,6 +45,7 @@ class FaceFan {
  private:
   VolumeSums& sums_;
   const Eigen::Vector3d& r_;
+  bool second_;
   Eigen::Vector3d first_ = Eigen::Vector3d::Zero(), previous_ = Eigen::Vector3d::Zero();
   int count_ = 0;
 };
@@ -75,10 +79,10 @@ Eigen::Vector3d vertex_mean(const ConvexPolyhedron& poly) {
 }
 
 // Volume sums of the whole polyhedron about r.
-VolumeSums whole_body(const ConvexPolyhedron& poly, const Eigen::Vector3d& r) {
+VolumeSums whole_body(const ConvexPolyhedron& poly, const Eigen::Vector3d& r, bool second = false) {
   VolumeSums sums;
   for (const auto& face : poly.faces) {
-    FaceFan fan(sums, r);
+    FaceFan fan(sums, r, second);
     for (int k : face) fan.add(poly.vertices[k]);
   }
   return sums;
@@ -139,7 +143,8 @@ double volume(const ConvexPolyhedron& poly) {
   return whole_body(poly, vertex_mean(poly)).six_volume / 6.0;
 }
 
-WaterBody water_below(const ConvexPolyhedron& poly, const Eigen::Vector3d& up, double level) {
+WaterBody water_below(const ConvexPolyhedron& poly, const Eigen::Vector3d& up, double level,
+                      bool inertia) {
   WaterBody w;
   if (poly.vertices.empty()) return w;
   double hmin = std::numeric_limits<double>::infinity();
@@ -153,10 +158,10 @@ WaterBody water_below(const ConvexPolyhedron& poly, const Eigen::Vector3d& up, d
   const Eigen::Vector3d mean = vertex_mean(poly);
 
   if (hmax <= 0.0) {  // the plane is at or above everything: the whole body, no surface
-    const auto sums = whole_body(poly, mean);
+    const auto sums = whole_body(poly, mean, inertia);
     w.volume = sums.six_volume / 6.0;
     if (w.volume > 0.0) w.centroid = mean + sums.moment / (4.0 * sums.six_volume);
-    w.volume_inertia = volume_inertia(sums);
+    if (inertia) w.volume_inertia = volume_inertia(sums);
     return w;
   }
 
@@ -174,7 +179,7 @@ WaterBody water_below(const ConvexPolyhedron& poly, const Eigen::Vector3d& up, d
     // Sutherland-Hodgman against h <= 0, streamed into the fan. The face's boundary leaves
     // the water at `exit` and comes back at `entry`; the cap, traversed the other way,
     // has the edge entry -> exit (counter-clockwise seen from above).
-    FaceFan fan(vol, r);
+    FaceFan fan(vol, r, inertia);
     Eigen::Vector3d entry = Eigen::Vector3d::Zero(), exit = Eigen::Vector3d::Zero();
     bool has_entry = false, has_exit = false;
     const int n = static_cast<int>(face.size());
@@ -206,7 +211,7 @@ WaterBody water_below(const ConvexPolyhedron& poly, const Eigen::Vector3d& up, d
 
   w.volume = std::max(0.0, vol.six_volume / 6.0);
   if (vol.six_volume > 0.0) w.centroid = r + vol.moment / (4.0 * vol.six_volume);
-  w.volume_inertia = volume_inertia(vol);
+  if (inertia) w.volume_inertia = volume_inertia(vol);
   const double area = 0.5 * surf.two_area;
   if (area > 0.0) {
     w.surface_area = area;

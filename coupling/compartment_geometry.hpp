@@ -47,7 +47,7 @@ struct WaterBody {
   // The body's inertia tensor per unit density about its centroid, integral of
   // (|p|^2 I - p p^T) dV with p the offset from the centroid, m^5: times the density, the
   // frozen water's own moments of inertia. For a box L x B x H (x by y by z): (0, 0) =
-  // L B H (B^2 + H^2) / 12, its roll inertia.
+  // L B H (B^2 + H^2) / 12, its roll inertia. Zero unless asked for (water_below's inertia).
   Eigen::Matrix3d volume_inertia = Eigen::Matrix3d::Zero();
 };
 
@@ -57,7 +57,10 @@ struct WaterBody {
 // adds nothing (divergence theorem). Exact for planes through vertices and edges; a plane
 // at or above the top gives the whole body with no free surface, one at the bottom face
 // an empty body whose free surface is that face.
-WaterBody water_below(const ConvexPolyhedron& poly, const Eigen::Vector3d& up, double level);
+// inertia: also the volume's inertia tensor (not needed by the hydrostatics and the
+// quasi-static model, which call this in their inner loops).
+WaterBody water_below(const ConvexPolyhedron& poly, const Eigen::Vector3d& up, double level,
+                      bool inertia = false);
 
 // The level at which water_below(poly, up, level).volume == volume, for 0 <= volume <=
 // volume(poly) (clamped outside): bracketed by the vertex heights, then Newton with

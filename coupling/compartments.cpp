@@ -160,8 +160,9 @@ bool boxes_overlap(const Aabb& a, const Aabb& b) {
 
 }  // namespace
 
-WaterBody floodwater_below(const Compartment& c, const Eigen::Vector3d& up, double level) {
-  auto w = water_below(c.shape, up, level);
+WaterBody floodwater_below(const Compartment& c, const Eigen::Vector3d& up, double level,
+                           bool inertia) {
+  auto w = water_below(c.shape, up, level, inertia);
   w.volume *= c.permeability;
   w.surface_area *= c.permeability;
   w.surface_inertia *= c.permeability;

@@ -23,7 +23,8 @@ struct Compartment {
 // with the volume, the inertia, the free-surface area and the free-surface inertia scaled by the
 // permeability (so that d volume / d level = surface_area still holds); centroids as for
 // the empty shape.
-WaterBody floodwater_below(const Compartment& c, const Eigen::Vector3d& up, double level);
+WaterBody floodwater_below(const Compartment& c, const Eigen::Vector3d& up, double level,
+                           bool inertia = false);
 // The level at which floodwater_below(c, up, level).volume == volume.
 double level_for_floodwater(const Compartment& c, const Eigen::Vector3d& up, double volume);
 

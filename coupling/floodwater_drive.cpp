@@ -73,8 +73,8 @@ FrozenWater frozen_water(const std::vector<double>& t, const std::vector<double>
       pose(seakeeping::Roll) = heel;
       const Eigen::Vector3d up = ShipFrame(pose, z_o).up();
       const double volume = mass / c.density;
-      const WaterBody w =
-          floodwater_below(*c.compartment, up, level_for_floodwater(*c.compartment, up, volume));
+      const WaterBody w = floodwater_below(*c.compartment, up,
+                                           level_for_floodwater(*c.compartment, up, volume), true);
       f.second += c.density * w.volume_inertia(0, 0);
     }
   }

@@ -49,7 +49,7 @@ TEST(CompartmentGeometry, BoxVolumeAndFaceOrientation) {
 TEST(CompartmentGeometry, UprightBoxIsAreaTimesDepth) {
   const double l = 2.0, b = 0.8, z0 = 0.1, h = 0.23;
   const auto box = make_box({-1.0, -0.4, z0}, {1.0, 0.4, 0.9});
-  const auto w = water_below(box, kUp, z0 + h);
+  const auto w = water_below(box, kUp, z0 + h, true);
   EXPECT_NEAR(w.volume, l * b * h, 1e-14);
   EXPECT_NEAR(w.centroid.x(), 0.0, 1e-14);
   EXPECT_NEAR(w.centroid.y(), 0.0, 1e-14);
@@ -69,6 +69,7 @@ TEST(CompartmentGeometry, UprightBoxIsAreaTimesDepth) {
   EXPECT_NEAR(w.volume_inertia(2, 2), v * (l * l + b * b) / 12.0, 1e-15);
   EXPECT_NEAR(w.volume_inertia(0, 1), 0.0, 1e-15);
   EXPECT_NEAR(w.volume_inertia(1, 2), 0.0, 1e-15);
+  EXPECT_EQ(water_below(box, kUp, z0 + h).volume_inertia.norm(), 0.0);  // (not asked for)
 }
 
 // A right-triangle prism (legs a along y and c along z, length L): its roll inertia about the
@@ -78,7 +79,7 @@ TEST(CompartmentGeometry, TriangularPrismInertiaIsTheHandValue) {
   const double a = 0.6, c = 0.9, l = 1.5;
   const auto prism = make_prism(-0.5, -0.5 + l, {{0.1, 0.2}, {0.1 + a, 0.2}, {0.1, 0.2 + c}});
   const double area = 0.5 * a * c;
-  const auto whole = water_below(prism, kUp, 10.0);
+  const auto whole = water_below(prism, kUp, 10.0, true);
   EXPECT_NEAR(whole.volume_inertia(0, 0), l * area * (a * a + c * c) / 18.0, 1e-14);
   // Product of inertia -integral (y - y_c)(z - z_c) dV = +L a^2 c^2 / 72 for this orientation.
   EXPECT_NEAR(whole.volume_inertia(1, 2), l * a * a * c * c / 72.0, 1e-14);
@@ -200,7 +201,7 @@ TEST(CompartmentGeometry, BelowAndAboveAddUpAtRandomPlanes) {
   const auto box = make_box({-1.0, -0.3, 0.05}, {0.5, 0.6, 0.45});
   for (const auto* poly : {&hexagon, &box}) {
     const double total = volume(*poly);
-    const auto whole = water_below(*poly, kUp, 1e9);
+    const auto whole = water_below(*poly, kUp, 1e9, true);
     for (int i = 0; i < 200; ++i) {
       const Eigen::Vector3d up = random_unit(rng);
       double lo = 1e9, hi = -1e9;
@@ -209,8 +210,8 @@ TEST(CompartmentGeometry, BelowAndAboveAddUpAtRandomPlanes) {
         hi = std::max(hi, up.dot(v));
       }
       const double level = lo + uni(rng) * (hi - lo);
-      const auto below = water_below(*poly, up, level);
-      const auto above = water_below(*poly, -up, -level);
+      const auto below = water_below(*poly, up, level, true);
+      const auto above = water_below(*poly, -up, -level, true);
       EXPECT_NEAR(below.volume + above.volume, total, 1e-14);
       EXPECT_NEAR(
           (below.volume * below.centroid + above.volume * above.centroid - total * whole.centroid)
@@ -241,8 +242,8 @@ TEST(CompartmentGeometry, RotatingBodyAndVerticalTogether) {
   auto turned = box;
   for (auto& v : turned.vertices) v = q * v;
   const double level = 0.08;
-  const auto a = water_below(box, up, level);
-  const auto b = water_below(turned, q * up, level);
+  const auto a = water_below(box, up, level, true);
+  const auto b = water_below(turned, q * up, level, true);
   EXPECT_NEAR(a.volume, b.volume, 1e-15);
   EXPECT_NEAR((q * a.centroid - b.centroid).norm(), 0.0, 1e-14);
   EXPECT_NEAR(a.surface_area, b.surface_area, 1e-15);
