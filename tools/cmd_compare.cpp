@@ -155,9 +155,9 @@ std::vector<DriveRow> analyse_drives(const fs::path& dir) {
     if (!hull) {
       const fs::path resolved = dir / "resolved.toml";
       const toml::value parsed = core::parse_toml_file(resolved);
-      const core::TomlTable table(parsed, resolved.string());
-      hull = seakeeping::read_hull(table.string("hull"));
-      compartments = coupling::read_compartments(table.table("floodwater").path("compartments"));
+      const core::TomlTable run_case(parsed, resolved.string());
+      hull = seakeeping::read_hull(run_case.string("hull"));
+      compartments = coupling::read_compartments(run_case.table("floodwater").path("compartments"));
     }
     DriveRow row;
     row.omega = table.t[i];
