@@ -13,6 +13,7 @@
 #include "core/input_error.hpp"
 #include "coupling/cfd_floodwater.hpp"
 #include "coupling/floodwater_drive.hpp"
+#include "coupling/forced_oscillation.hpp"
 #include "coupling/ns_domain.hpp"
 #include "coupling/ship_motion.hpp"
 #include "ns/solver.hpp"
@@ -265,10 +266,8 @@ TankDrive liu_lin_tank_drive(double omega, double end, double cell, double width
     }
   }
   // The rigid water: mass, first and second moments about O (y, z from O).
-  const double zo = tank.axis_height, h = tank.depth, L = tank.length;
-  const double second =
-      tank.density * width *
-      (L * L * L * h / 12.0 + L * (std::pow(-zo, 3) - std::pow(-h - zo, 3)) / 3.0);
+  const double zo = tank.axis_height, h = tank.depth;
+  const double second = width * seaflood::test::rigid_water_roll_inertia(tank);
   got.frozen = {mass, 0.0, mass * (centroid - draft), second};
   got.centroid_height = centroid - draft;
   exact.frozen = {mass, 0.0, -mass * (0.5 * h + zo), second};
@@ -354,18 +353,12 @@ TEST(CfdFloodwater, RolledTankAnswersTheApparentHeelAsLinearSloshingTheory) {
   for (const double ratio : {0.583, 1.4}) {
     const double w = ratio * w1, amplitude = ratio < 1.0 ? 0.01 : 0.004;
     const double period = 2.0 * std::numbers::pi / w;
-    auto motion = [&](double t) {
-      const double s = std::min(t / period, 1.0);
-      const double r = s * s * (3.0 - 2.0 * s);
-      const double dr = t < period ? 6.0 * s * (1.0 - s) / period : 0.0;
-      const double ddr = t < period ? (6.0 - 12.0 * s) / (period * period) : 0.0;
-      const double sn = std::sin(w * t), cs = std::cos(w * t);
-      ShipKinematics m;
-      m.x[Roll] = amplitude * r * sn;
-      m.v[Roll] = amplitude * (dr * sn + r * w * cs);
-      m.a[Roll] = amplitude * (ddr * sn + 2.0 * dr * w * cs - r * w * w * sn);
-      return m;
-    };
+    ForcedOscillation forced;  // (forced_oscillation.hpp: the ramp 3 s^2 - 2 s^3)
+    forced.dof = Roll;
+    forced.amplitude = amplitude;
+    forced.omega = w;
+    forced.ramp = period;
+    auto motion = [&](double t) { return forced_kinematics(forced, Vector5d::Zero(), t); };
     const TankDrive d =
         liu_lin_tank_drive(w, ratio < 1.0 ? 4.0 * period : 6.0 * period, cell, cell, motion);
     expect_drive_as_linear_theory(d, "rolled", ratio, cell, 0.10);

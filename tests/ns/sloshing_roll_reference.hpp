@@ -112,14 +112,17 @@ inline double modal_moment_factor(int n, const RolledTank& t) {
 
 }  // namespace sloshing_roll_detail
 
+// I_O of the same water frozen, its roll inertia about O per metre of tank width (kg m).
+inline double rigid_water_roll_inertia(const RolledTank& t) {
+  const double L = t.length, h = t.depth, zo = t.axis_height;
+  return t.density * (L * L * L * h / 12.0 + L * (std::pow(-zo, 3) - std::pow(-h - zo, 3)) / 3.0);
+}
+
 // The moment M_rigid of the same water frozen, per metre of tank width (N m / m).
 inline double rigid_water_roll_moment(const RolledTank& t, const TankMotion& m) {
-  const double L = t.length, h = t.depth, zo = t.axis_height;
-  const double mass = t.density * L * h;
-  const double inertia =
-      t.density * (L * L * L * h / 12.0 + L * (std::pow(-zo, 3) - std::pow(-h - zo, 3)) / 3.0);
-  return mass * (-0.5 * h - zo) * (m.sway_acceleration + t.gravity * m.roll) -
-         inertia * m.roll_acceleration;
+  const double h = t.depth, mass = t.density * t.length * h;
+  return mass * (-0.5 * h - t.axis_height) * (m.sway_acceleration + t.gravity * m.roll) -
+         rigid_water_roll_inertia(t) * m.roll_acceleration;
 }
 
 // The steady state of sway eta_a sin(w t) and roll theta_a sin(w t) together (w off every
