@@ -30,17 +30,4 @@ FaceTopology::FaceTopology(const RectilinearGrid& grid, const DomainBoundaries& 
   }
 }
 
-int FaceTopology::lower_cell(int axis, int i, int j, int k) const {
-  std::array<int, 3> ijk{i, j, k};
-  if (ijk[axis] == 0) return -1;
-  --ijk[axis];
-  return grid_->cell_index(ijk[0], ijk[1], ijk[2]);
-}
-
-int FaceTopology::upper_cell(int axis, int i, int j, int k) const {
-  std::array<int, 3> ijk{i, j, k};
-  if (ijk[axis] == grid_->cells(axis)) return -1;
-  return grid_->cell_index(ijk[0], ijk[1], ijk[2]);
-}
-
 }  // namespace seaflood::ns

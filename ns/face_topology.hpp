@@ -20,8 +20,17 @@ class FaceTopology {
 
   FaceKind kind(int axis, int face) const { return static_cast<FaceKind>(kind_[axis][face]); }
   // Cells on the lower and upper side of face (i, j, k) normal to axis; -1 outside.
-  int lower_cell(int axis, int i, int j, int k) const;
-  int upper_cell(int axis, int i, int j, int k) const;
+  // (Defined here: the solver's face loops call them for every face, every step.)
+  int lower_cell(int axis, int i, int j, int k) const {
+    std::array<int, 3> ijk{i, j, k};
+    if (ijk[axis] == 0) return -1;
+    --ijk[axis];
+    return grid_->cell_index(ijk[0], ijk[1], ijk[2]);
+  }
+  int upper_cell(int axis, int i, int j, int k) const {
+    if (std::array<int, 3>{i, j, k}[axis] == grid_->cells(axis)) return -1;
+    return grid_->cell_index(i, j, k);
+  }
 
  private:
   const RectilinearGrid* grid_;

@@ -67,12 +67,6 @@ RectilinearGrid RectilinearGrid::uniform(const Eigen::Vector3d& lower, const Eig
   return RectilinearGrid(nodes[0], nodes[1], nodes[2]);
 }
 
-std::array<int, 3> RectilinearGrid::cell_ijk(int cell) const {
-  const int i = cell % cell_counts_[0];
-  const int rest = cell / cell_counts_[0];
-  return {i, rest % cell_counts_[1], rest / cell_counts_[1]};
-}
-
 int RectilinearGrid::cell_containing(const Eigen::Vector3d& point) const {
   std::array<int, 3> ijk{};
   for (int axis = 0; axis < 3; ++axis) {
@@ -88,13 +82,6 @@ int RectilinearGrid::cell_containing(const Eigen::Vector3d& point) const {
 int RectilinearGrid::face_count(int axis) const {
   const auto dims = face_dims(axis);
   return dims[0] * dims[1] * dims[2];
-}
-
-int RectilinearGrid::face_stride(int axis, int direction) const {
-  const auto dims = face_dims(axis);
-  if (direction == 0) return 1;
-  if (direction == 1) return dims[0];
-  return dims[0] * dims[1];
 }
 
 double RectilinearGrid::min_width() const {

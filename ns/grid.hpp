@@ -33,7 +33,11 @@ class RectilinearGrid {
   }
   // Distance in the cell array between neighbours along `axis`.
   int cell_stride(int axis) const { return cell_strides_[axis]; }
-  std::array<int, 3> cell_ijk(int cell) const;
+  std::array<int, 3> cell_ijk(int cell) const {
+    const int i = cell % cell_counts_[0];
+    const int rest = cell / cell_counts_[0];
+    return {i, rest % cell_counts_[1], rest / cell_counts_[1]};
+  }
   // The cell whose box holds the point (a point on a node belongs to the cell above it, the
   // last node to the last cell); -1 outside the grid.
   int cell_containing(const Eigen::Vector3d& point) const;
@@ -49,7 +53,12 @@ class RectilinearGrid {
     return i + dims[0] * (j + dims[1] * k);
   }
   // Distance in the face array of component `axis` between neighbours along `direction`.
-  int face_stride(int axis, int direction) const;
+  int face_stride(int axis, int direction) const {
+    const auto dims = face_dims(axis);
+    if (direction == 0) return 1;
+    if (direction == 1) return dims[0];
+    return dims[0] * dims[1];
+  }
 
   const Eigen::VectorXd& nodes(int axis) const { return nodes_[axis]; }
   const Eigen::VectorXd& centres(int axis) const { return centres_[axis]; }

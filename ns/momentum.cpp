@@ -28,15 +28,17 @@ MomentumPredictor::MomentumPredictor(const RectilinearGrid& grid, const FaceTopo
 double MomentumPredictor::interpolate_component(const std::array<Eigen::VectorXd, 3>& velocity,
                                                 int a, int b, const std::array<int, 3>& ijk) const {
   // Average of the four b-faces around the a-face: cells i-1 and i along a, faces
-  // j and j+1 along b.
+  // j and j+1 along b (summed in that order).
+  std::array<int, 3> face = ijk;
+  face[a] -= 1;
+  const int first = grid_.face_index(b, face[0], face[1], face[2]);
+  const int along_a = grid_.face_stride(b, a), along_b = grid_.face_stride(b, b);
+  const Eigen::VectorXd& v = velocity[b];
   double sum = 0.0;
-  for (int side_a = -1; side_a <= 0; ++side_a)
-    for (int side_b = 0; side_b <= 1; ++side_b) {
-      std::array<int, 3> face = ijk;
-      face[a] += side_a;
-      face[b] += side_b;
-      sum += velocity[b][grid_.face_index(b, face[0], face[1], face[2])];
-    }
+  sum += v[first];
+  sum += v[first + along_b];
+  sum += v[first + along_a];
+  sum += v[first + along_a + along_b];
   return 0.25 * sum;
 }
 
@@ -50,6 +52,10 @@ void MomentumPredictor::predict(const std::array<Eigen::VectorXd, 3>& velocity,
   const bool rotating = motion.angular_velocity.squaredNorm() > 0.0 ||
                         motion.angular_acceleration.squaredNorm() > 0.0;
   const Eigen::Vector3d uniform_acceleration = motion.gravity - motion.acceleration;
+  // The rotation's part of Eq. (E.4) alone; the uniform part is added face by face.
+  FrameMotion rotation_only = motion;
+  rotation_only.gravity.setZero();
+  rotation_only.acceleration.setZero();
 
   for (int a = 0; a < 3; ++a) {
     predicted[a].setZero(g.face_count(a));
@@ -207,9 +213,6 @@ void MomentumPredictor::predict(const std::array<Eigen::VectorXd, 3>& velocity,
             face_velocity[a] = u0;
             face_velocity[b1] = interpolate_component(velocity, a, b1, ijk);
             face_velocity[b2] = interpolate_component(velocity, a, b2, ijk);
-            FrameMotion rotation_only = motion;
-            rotation_only.gravity.setZero();
-            rotation_only.acceleration.setZero();
             body += external_acceleration(rotation_only, position - frame_origin, face_velocity)[a];
           }
 
