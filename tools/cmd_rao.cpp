@@ -438,9 +438,12 @@ int cmd_rao(const std::vector<std::string>& argv) {
   if (ranks.rank() == 0) {
     if (ranks.size() > 1) rows = finished();  // the other ranks' frequencies too
     write_rao_csv(out / "rao.csv", rows);
-    run_plot_script("plot_rao.py", shell_quote((out / "rao.csv").string()) + " --out " +
-                                       shell_quote((out / "rao.png").string()) +
-                                       " --dof roll --title " + shell_quote(scenario.title));
+    // (No plot of an empty table: the script would only fail beside the real error.)
+    if (!rows.empty()) {
+      run_plot_script("plot_rao.py", shell_quote((out / "rao.csv").string()) + " --out " +
+                                         shell_quote((out / "rao.png").string()) +
+                                         " --dof roll --title " + shell_quote(scenario.title));
+    }
     say("wrote " + (out / "rao.csv").string());
     if (failed > 0) {
       say(std::to_string(failed) + " frequencies failed; run the same command again to retry them");

@@ -3,6 +3,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/input_error.hpp"
 #include "core/toml_reader.hpp"
@@ -94,4 +97,29 @@ TEST(TomlOverride, SetsNumbersStringsAndNewTables) {
   EXPECT_FALSE(root.table("output").boolean_or("vtk", true));
   EXPECT_THROW(seaflood::core::apply_override(root_value, "noequals"), InputError);
   EXPECT_THROW(seaflood::core::apply_override(root_value, "time.end.x=1"), InputError);
+}
+
+TEST(TomlOverride, AnUnknownKeyFromSetNamesTheOptionNotALineOfTheFile) {
+  const auto path = write_temp("override_unknown.toml", "[time]\nend = 10.0\n");
+  // (assignment, the unknown key it makes): a typo in a known table, a new table, a new
+  // bare-string value at the root.
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"time.endd=5", "time.endd"}, {"grid.cells=[54, 17, 17]", "grid"}, {"colour=red", "colour"}};
+  for (const auto& [assignment, key] : cases) {
+    auto root_value = parse_toml_file(path);
+    seaflood::core::apply_override(root_value, assignment);
+    const TomlTable root(root_value, path.string());
+    const auto time = root.table("time");
+    time.number("end");
+    try {
+      time.reject_unknown_keys();
+      root.reject_unknown_keys();
+      FAIL() << assignment << ": unknown key accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "--set") << e.what();
+      EXPECT_EQ(e.line(), 0) << e.what();
+      EXPECT_EQ(e.key(), key) << e.what();
+      EXPECT_NE(std::string(e.what()).find("override_unknown.toml"), std::string::npos) << e.what();
+    }
+  }
 }
