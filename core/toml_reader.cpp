@@ -185,10 +185,10 @@ std::filesystem::path TomlTable::path(const std::string& key) const {
 void TomlTable::reject_unknown_keys() const {
   for (const auto& [k, v] : table_->as_table()) {
     if (read_.count(k) == 0) {
-      // A key that --set added has no line in the file (apply_override parses its value
-      // as "--set KEY" and makes the tables on its path without a source): name the option.
+      // A key that --set added has no line in the file (apply_override parses its value and
+      // the tables on its path under the source name "--set KEY"): name the option.
       const std::string source = v.location().file_name();
-      if (source.rfind("--set", 0) == 0 || source == "unknown file") {
+      if (source.rfind("--set", 0) == 0) {
         throw InputError("--set", 0, full_key(k),
                          "unknown key (given by --set, not in " + file_ + ")");
       }

@@ -103,8 +103,10 @@ TEST(TomlOverride, AnUnknownKeyFromSetNamesTheOptionNotALineOfTheFile) {
   const auto path = write_temp("override_unknown.toml", "[time]\nend = 10.0\n");
   // (assignment, the unknown key it makes): a typo in a known table, a new table, a new
   // bare-string value at the root.
-  const std::vector<std::pair<std::string, std::string>> cases{
-      {"time.endd=5", "time.endd"}, {"grid.cells=[54, 17, 17]", "grid"}, {"colour=red", "colour"}};
+  const std::vector<std::pair<std::string, std::string>> cases{{"time.endd=5", "time.endd"},
+                                                               {"grid.cells=[54, 17, 17]", "grid"},
+                                                               {"colour=red", "colour"},
+                                                               {"a.b.c=say \"hi\" \\o/", "a"}};
   for (const auto& [assignment, key] : cases) {
     auto root_value = parse_toml_file(path);
     seaflood::core::apply_override(root_value, assignment);
@@ -122,4 +124,8 @@ TEST(TomlOverride, AnUnknownKeyFromSetNamesTheOptionNotALineOfTheFile) {
       EXPECT_NE(std::string(e.what()).find("override_unknown.toml"), std::string::npos) << e.what();
     }
   }
+  // A bare string keeps its text as given, quotes and backslashes included.
+  auto root_value = parse_toml_file(path);
+  seaflood::core::apply_override(root_value, "a.b.c=say \"hi\" \\o/");
+  EXPECT_EQ(toml::find<std::string>(root_value, "a", "b", "c"), "say \"hi\" \\o/");
 }
