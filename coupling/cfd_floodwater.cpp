@@ -166,6 +166,7 @@ void CfdFloodwater::make_solver() {
   c.pressure_solver = options_.pressure_solver;
   c.pressure_tolerance = options_.pressure_tolerance;
   c.face_weight = options_.face_weight;
+  c.forcing_time = options_.forcing_time;
   c.air.model = options_.air;
   c.air.vents = vents_;
   c.frame_origin = Eigen::Vector3d(0.0, 0.0, options_.design_draft);
@@ -379,11 +380,10 @@ seakeeping::Vector5d CfdFloodwater::flat_water_load(const seakeeping::Vector5d& 
 
 void CfdFloodwater::update_load() {
   const ns::RectilinearGrid& g = domain_.grid;
-  // The NS step that ended at time() felt the frame's motion at its start (the body force of
-  // Eq. E.4 at t^n, ns/solver.hpp), and its pressure balances that: the load belongs to the
-  // pose and acceleration of that instant.
-  const double t_felt =
-      solver_->step_count() > 0 ? solver_->time() - solver_->last_step() : solver_->time();
+  // The NS step that ended at time() felt the frame's motion at its start, middle or end (the
+  // body force of Eq. E.4, ns::ForcingTime), and its pressure balances that: the load belongs
+  // to the pose and acceleration of that instant.
+  const double t_felt = solver_->forced_at();
   const ShipKinematics k = kinematics_at(t_felt);
   const ns::FrameMotion m = frame_motion(t_felt);
   const Eigen::Vector3d about(0.0, 0.0, options_.design_draft);

@@ -82,6 +82,9 @@ struct CfdFloodwaterOptions {
   // The weight of the faces (ns/mixture.hpp): kLevel keeps the floodwater of a heeled ship at
   // rest, where the arithmetic face density drives spurious currents.
   ns::FaceWeight face_weight = ns::FaceWeight::kLevel;
+  // When within each NS step the ship's motion is felt (ns::ForcingTime): at its start (the
+  // records so far), middle or end; each step's load is assigned to that instant.
+  ns::ForcingTime forcing_time = ns::ForcingTime::kStepStart;
   // The air in the domain: a gas cushions air caught in a corner of the hold, where
   // incompressible air must leave at once through whatever gap is left (5e4 m/s at the
   // damaged prr1-like's opening, docs/validation/cfd-coupling.md).

@@ -425,6 +425,9 @@ std::unique_ptr<FloodwaterModel> make_cfd_floodwater(const ShipSetup& setup,
   c.fluids.water_density = setup.hull.water_density;
   c.face_weight =
       sc.cfd.face_weight == "arithmetic" ? ns::FaceWeight::kArithmetic : ns::FaceWeight::kLevel;
+  c.forcing_time = sc.cfd.forcing == "step_end"      ? ns::ForcingTime::kStepEnd
+                   : sc.cfd.forcing == "step_middle" ? ns::ForcingTime::kStepMiddle
+                                                     : ns::ForcingTime::kStepStart;
   c.air = sc.cfd.air == "incompressible" ? ns::AirModel::kIncompressible
           : sc.cfd.air == "adiabatic"    ? ns::AirModel::kAdiabatic
                                          : ns::AirModel::kIsothermal;

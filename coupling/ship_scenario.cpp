@@ -117,6 +117,11 @@ ShipScenario read_ship_scenario(const std::filesystem::path& file,
       if (cfd.face_weight != "level" && cfd.face_weight != "arithmetic") {
         c->fail("face_weight", "unknown '" + cfd.face_weight + "' (level | arithmetic)");
       }
+      cfd.forcing = c->string_or("forcing", cfd.forcing);
+      if (cfd.forcing != "step_start" && cfd.forcing != "step_middle" &&
+          cfd.forcing != "step_end") {
+        c->fail("forcing", "unknown '" + cfd.forcing + "' (step_start | step_middle | step_end)");
+      }
       cfd.air = c->string_or("air", cfd.air);
       if (cfd.air != "isothermal" && cfd.air != "adiabatic" && cfd.air != "incompressible") {
         c->fail("air",
@@ -366,6 +371,7 @@ std::string resolved_toml(const ShipScenario& s) {
       << "   # relative residual of cg and cg_mg\n"
       << "sea_extent_m = " << s.cfd.sea_extent_m << "   # the sea box around the damage\n"
       << "face_weight = \"" << s.cfd.face_weight << "\"   # level | arithmetic\n"
+      << "forcing = \"" << s.cfd.forcing << "\"   # step_start | step_middle | step_end\n"
       << "air = \"" << s.cfd.air << "\"   # isothermal | adiabatic | incompressible\n"
       << "open_inflow = \"" << s.cfd.open_inflow << "\"   # total_pressure | static\n";
     if (!s.cfd.compartments.empty()) {

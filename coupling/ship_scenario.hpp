@@ -66,10 +66,10 @@ struct ShipScenario {
     // 1.2 times fewer NS steps in the prr1-like case in waves, its roll the same to 2e-4 deg
     // (docs/validation/cfd-coupling.md).
     double air_courant = 0.9;
-    // Largest NS step, s. The NS step feels the frame's motion at its start (Eq. E.4 at
-    // t^n), a lag that acts on the sloshing as a negative roll damping: on the prr1-like
-    // intact-with-water decay (1 m cells) NS steps of 0.05 s gave zeta 0.005 and 0.359
-    // rad/s, 0.01 s steps 0.017 and 0.372 (docs/validation/cfd-coupling.md).
+    // Largest NS step, s. On the prr1-like intact-with-water decay on 1 m cells NS steps of
+    // 0.05 s give 10% less roll damping than 0.01 s (zeta 0.0198 against 0.0219, wherever in
+    // the step the motion is felt; first measured, with the arithmetic face weight, as 0.005
+    // against 0.017); on 0.4 m cells 0.02 s moves it by 1% (docs/validation/cfd-coupling.md).
     double max_step_s = 0.01;
     std::string pressure_solver = "cg_mg";  // cholmod | cg | cg_mg
     // Relative residual at which cg and cg_mg stop (not used by cholmod).
@@ -82,6 +82,9 @@ struct ShipScenario {
     // The faces' weight (ns/mixture.hpp): "level" (at rest to round-off when heeled) or
     // "arithmetic" (the face density; spurious currents when gravity is oblique to the grid).
     std::string face_weight = "level";
+    // When within each NS step the ship's motion is felt (ns::ForcingTime): "step_start"
+    // (t^n), "step_middle" or "step_end" (t^n+1, the leapfrog's).
+    std::string forcing = "step_start";
     // The hold's air (ns/ns_case.hpp AirModel): "isothermal" (default), "adiabatic" or
     // "incompressible" (the thesis's, Sec. 5.1). Incompressible air caught at the damage
     // opening's top corner of the damaged prr1-like blew the CFD decay up at 37 s; as an

@@ -376,6 +376,17 @@ TankScenario read_tank_scenario(const std::filesystem::path& file,
     } else {
       n->fail("face_weight", "unknown '" + weight + "' (arithmetic | level)");
     }
+    // When in a step the frame's motion is felt (ns::ForcingTime): at its start or middle.
+    const auto forcing = n->string_or("forcing", "step_start");
+    if (forcing == "step_start") {
+      s.forcing_time = ns::ForcingTime::kStepStart;
+    } else if (forcing == "step_middle") {
+      s.forcing_time = ns::ForcingTime::kStepMiddle;
+    } else if (forcing == "step_end") {
+      s.forcing_time = ns::ForcingTime::kStepEnd;
+    } else {
+      n->fail("forcing", "unknown '" + forcing + "' (step_start | step_middle | step_end)");
+    }
     n->reject_unknown_keys();
   }
 
@@ -630,6 +641,7 @@ ns::NsCase TankScenario::ns_case() const {
   c.vof_scheme = vof_scheme;
   c.vof_time = vof_time;
   c.face_weight = face_weight;
+  c.forcing_time = forcing_time;
   c.air = air;
   const auto boxes = water;
   c.initial_water = [boxes](const Eigen::Vector3d& p) {
@@ -864,7 +876,12 @@ std::string resolved_toml(const TankScenario& s) {
                                                                       : "explicit")
     << "\"   # explicit | crank_nicolson (Eq. 5.13)\n"
     << "face_weight = \"" << (s.face_weight == ns::FaceWeight::kLevel ? "level" : "arithmetic")
-    << "\"   # arithmetic | level (ns/mixture.hpp)\n\n";
+    << "\"   # arithmetic | level (ns/mixture.hpp)\n"
+    << "forcing = \""
+    << (s.forcing_time == ns::ForcingTime::kStepEnd      ? "step_end"
+        : s.forcing_time == ns::ForcingTime::kStepMiddle ? "step_middle"
+                                                         : "step_start")
+    << "\"   # step_start | step_middle | step_end: when in a step the motion is felt\n\n";
   const char* air_models[3] = {"incompressible", "isothermal", "adiabatic"};
   o << "[air]\n"
     << "model = \"" << air_models[static_cast<int>(s.air.model)]

@@ -105,6 +105,7 @@ struct TankScenario {
   ns::CicsamAdvection::FaceScheme vof_scheme = ns::CicsamAdvection::FaceScheme::kCicsam;
   ns::CicsamAdvection::TimeScheme vof_time = ns::CicsamAdvection::TimeScheme::kExplicit;
   ns::FaceWeight face_weight = ns::FaceWeight::kLevel;
+  ns::ForcingTime forcing_time = ns::ForcingTime::kStepStart;  // [numerics] forcing
   // [air] (model, atmospheric_pressure_pa, gamma) and [[vent]] tables: trapped air
   // (ns/ns_case.hpp, docs/validation/ns-trapped-air.md).
   ns::AirSettings air;

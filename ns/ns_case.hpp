@@ -48,6 +48,16 @@ struct AirSettings {
   }
 };
 
+// When within a step the forcing that varies in time is taken: the frame's motion (the body
+// force of Eq. E.4 and the gravity turned into the frame) and the sea's levels on the open
+// sides. The step moves alpha with u^n and then updates u with the pressure of the new
+// alpha: as a free-surface oscillator that is the kick-drift leapfrog (Stormer-Verlet) with
+// the velocity half a step ahead, whose kick takes its force at the end of the step, the
+// instant of the surface it balances. At the step's start t^n the forcing lags that by a
+// whole step, which a sloshing coupled to the ship's motion feels as a negative damping
+// (docs/validation/cfd-coupling.md); kStepMiddle lags by half a step.
+enum class ForcingTime { kStepStart, kStepMiddle, kStepEnd };
+
 struct NsCase {
   explicit NsCase(RectilinearGrid case_grid) : grid(std::move(case_grid)) {}
 
@@ -62,6 +72,7 @@ struct NsCase {
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};
   FrameMotionFunction frame_motion;
   Eigen::Vector3d frame_origin = Eigen::Vector3d::Zero();  // R of Eq. (E.4)
+  ForcingTime forcing_time = ForcingTime::kStepStart;
   // A sea that moves with respect to the grid (hydrostatic_side.hpp): when set, each column
   // of faces of the hydrostatic sides faces still water to its level z_s(x, y, t), and the
   // sides' fixed still-water levels are not used.

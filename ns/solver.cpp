@@ -121,7 +121,7 @@ Solver::Solver(NsCase ns_case)
   if (air.model != AirModel::kIncompressible) start_trapped_air_at_atmospheric_pressure();
 }
 
-const AirTerms* Solver::air_terms() {
+const AirTerms* Solver::air_terms(double t) {
   const AirSettings& air = case_.air;
   if (air.model == AirModel::kIncompressible && air.vents.empty()) return nullptr;
   air_terms_.polytropic_index = air.polytropic_index();
@@ -130,7 +130,7 @@ const AirTerms* Solver::air_terms() {
   air_terms_.alpha = &fields_.alpha;
   // Outside a vent, the atmosphere's own column: p = 0 at the datum z_max, rho_air g more
   // per metre down (hydrostatic_side.hpp), so that a vent at rest passes nothing.
-  const Eigen::Vector3d gravity = frame_motion(time_).gravity;
+  const Eigen::Vector3d gravity = frame_motion(t).gravity;
   air_terms_.vents.clear();
   for (size_t v = 0; v < air.vents.size(); ++v) {
     const VentPatch& patch = vent_patches_[v];
@@ -249,10 +249,10 @@ void Solver::start_trapped_air_at_atmospheric_pressure() {
   }
 }
 
-OpenBoundaryValues Solver::open_boundary_values() const {
-  const Eigen::Vector3d gravity = frame_motion(time_).gravity;
+OpenBoundaryValues Solver::open_boundary_values(double t) const {
+  const Eigen::Vector3d gravity = frame_motion(t).gravity;
   if (case_.sea) {
-    return OpenBoundaryValues(case_.grid, case_.boundaries, case_.fluids, gravity, case_.sea, time_,
+    return OpenBoundaryValues(case_.grid, case_.boundaries, case_.fluids, gravity, case_.sea, t,
                               case_.sea_wave_pressure);
   }
   return OpenBoundaryValues(case_.grid, case_.boundaries, case_.fluids, gravity);
@@ -275,11 +275,11 @@ void Solver::impose_stream(std::array<Eigen::VectorXd, 3>& velocity, double t,
   }
 }
 
-std::optional<Eigen::Vector3d> Solver::level_gravity() const {
+std::optional<Eigen::Vector3d> Solver::level_gravity(double t) const {
   if (case_.face_weight != FaceWeight::kLevel) return std::nullopt;
   // At rest in the frame the surface is normal to the effective gravity g - dU/dt (the
   // rotation's terms vary in space and are left out).
-  const FrameMotion motion = frame_motion(time_);
+  const FrameMotion motion = frame_motion(t);
   return Eigen::Vector3d(motion.gravity - motion.acceleration);
 }
 
@@ -317,12 +317,22 @@ void Solver::restore(const FlowFields& fields, double time, long step_count, dou
   step_count_ = step_count;
   last_step_ = last_step;
   reset_passed_water();
-  open_values_ = open_boundary_values();
-  mixture_.update(case_.grid, faces_, case_.fluids, fields_.alpha, &open_values_, level_gravity());
+  // As the last step left them: its open values and face weights were those of its forcing.
+  open_values_ = open_boundary_values(forced_at());
+  mixture_.update(case_.grid, faces_, case_.fluids, fields_.alpha, &open_values_,
+                  level_gravity(forced_at()));
 }
 
 void Solver::reset_passed_water() {
   for (int axis = 0; axis < 3; ++axis) passed_water_[axis].setZero(case_.grid.face_count(axis));
+}
+
+double Solver::forced_at() const {
+  if (step_count_ == 0) return time_;
+  const double start = time_ - last_step_;
+  return case_.forcing_time == ForcingTime::kStepEnd      ? time_
+         : case_.forcing_time == ForcingTime::kStepMiddle ? start + 0.5 * last_step_
+                                                          : start;
 }
 
 FrameMotion Solver::frame_motion(double time) const {
@@ -339,25 +349,30 @@ void Solver::step(double max_step) {
 
 void Solver::take_step(double dt, const std::vector<unsigned char>& deep_air) {
   const RectilinearGrid& grid = case_.grid;
-  // 1. The time step dt: from the cell Courant limit, Eq. (5.15) (step_limit), or less.
+  // 1. The time step dt: from the cell Courant limit, Eq. (5.15) (step_limit), or less; the
+  // forcing of the step taken at its start, middle or end (NsCase::forcing_time).
+  const double forced = case_.forcing_time == ForcingTime::kStepEnd      ? time_ + dt
+                        : case_.forcing_time == ForcingTime::kStepMiddle ? time_ + 0.5 * dt
+                                                                         : time_;
   // 2. Volume fraction, Eq. (5.3), with the divergence-free velocity of the last step
   // (inflow through a hydrostatic side carries the outside water below its level).
-  open_values_ = open_boundary_values();
+  open_values_ = open_boundary_values(forced);
   cicsam_.advance(fields_.velocity, dt, fields_.alpha, &open_values_);
   for (int axis = 0; axis < 3; ++axis) passed_water_[axis] += cicsam_.passed_water()[axis];
   if (case_.air.model != AirModel::kIncompressible) clip_compressed_cells();
   // 3. Mixture density and viscosity (those of t^n kept for the momentum's mass balance).
   std::swap(old_mixture_, mixture_);
-  mixture_.update(grid, faces_, case_.fluids, fields_.alpha, &open_values_, level_gravity());
-  // 4. Momentum predictor with the external acceleration of Eq. (E.4) at t^n; the cells
-  // deep in air at t^n advected upwind (time_step.hpp): no more than a wisp of water
-  // reaches them within this step, which keeps their neighbours under the ordinary limit.
-  momentum_.predict(fields_.velocity, old_mixture_, mixture_, frame_motion(time_),
+  mixture_.update(grid, faces_, case_.fluids, fields_.alpha, &open_values_, level_gravity(forced));
+  // 4. Momentum predictor with the external acceleration of Eq. (E.4) at the forcing's
+  // instant; the cells deep in air at t^n advected upwind (time_step.hpp): no more than a
+  // wisp of water reaches them within this step, which keeps their neighbours under the
+  // ordinary limit.
+  momentum_.predict(fields_.velocity, old_mixture_, mixture_, frame_motion(forced),
                     case_.frame_origin, dt, predicted_, deep_air.empty() ? nullptr : &deep_air);
   impose_stream(predicted_, time_ + dt, 1.0);  // the stream's faces: u^{n+1} given
   // 5. Projection: p^{n+1} and a divergence-free u^{n+1} (with compressible air, the
   // divergence that the air's compression and the vents' outflow give).
-  projection_.project(mixture_, dt, predicted_, fields_.pressure, &open_values_, air_terms(),
+  projection_.project(mixture_, dt, predicted_, fields_.pressure, &open_values_, air_terms(forced),
                       &fields_.velocity);
   std::swap(fields_.velocity, predicted_);
 

@@ -49,6 +49,9 @@ class Solver {
 
   double time() const { return time_; }
   double last_step() const { return last_step_; }
+  // The instant whose forcing the last step took (NsCase::forcing_time): its start, middle
+  // or end; time() before the first step. Its pressure balances the body force of then.
+  double forced_at() const;
   long step_count() const { return step_count_; }
   const NsCase& ns_case() const { return case_; }
   const RectilinearGrid& grid() const { return case_.grid; }
@@ -89,18 +92,20 @@ class Solver {
   // Continues the sums from `passed` (a checkpoint's, SolverState::passed_water) after a
   // restore(), which zeroes them.
   void set_passed_water(const std::array<Eigen::VectorXd, 3>& passed);
-  // Pressure and inflow alpha on the open faces at time() (hydrostatic sides).
-  OpenBoundaryValues open_boundary_values() const;
-  // The effective gravity g - dU/dt for FaceWeight::kLevel, none otherwise.
-  std::optional<Eigen::Vector3d> level_gravity() const;
+  // Pressure and inflow alpha on the open faces at time t (hydrostatic sides).
+  OpenBoundaryValues open_boundary_values(double t) const;
+  OpenBoundaryValues open_boundary_values() const { return open_boundary_values(time_); }
+  // The effective gravity g - dU/dt at time t for FaceWeight::kLevel, none otherwise.
+  std::optional<Eigen::Vector3d> level_gravity(double t) const;
+  std::optional<Eigen::Vector3d> level_gravity() const { return level_gravity(time_); }
   FrameMotion frame_motion(double time) const;
 
  private:
   // Sets the normal velocity of every stream face to the stream's at time t (factor: 0 for
   // the accelerations of initialise_pressure(), where the stream is steady).
   void impose_stream(std::array<Eigen::VectorXd, 3>& velocity, double t, double factor) const;
-  // The air terms of the projection at time() (nullptr: incompressible air, no vents).
-  const AirTerms* air_terms();
+  // The air terms of the projection at time t (nullptr: incompressible air, no vents).
+  const AirTerms* air_terms(double t);
   // Largest step that keeps each vent's outflow within the Courant limit of its cells,
   // from the orifice law at the present pressure (a function of the saved state, so a
   // restart takes the same steps).

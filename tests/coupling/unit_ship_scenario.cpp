@@ -138,6 +138,24 @@ TEST(ShipScenario, CfdOpenInflowReadsAndRefusesByKey) {
   }
 }
 
+// When within each NS step the CFD feels the ship's motion: as the case file says (the shipped
+// cases do not say: step_start), read back from resolved.toml, anything else refused by key.
+TEST(ShipScenario, CfdForcingTimeReadsAndRefusesByKey) {
+  const fs::path cfd = fs::path(SEAFLOOD_SOURCE_DIR) / "scenarios/prr1-like-damaged-decay-cfd.toml";
+  EXPECT_EQ(read_ship_scenario(cfd).cfd.forcing, "step_start");
+  for (const std::string f : {"step_start", "step_middle", "step_end"}) {
+    const auto s = read_ship_scenario(cfd, {"floodwater.cfd.forcing=" + f});
+    EXPECT_EQ(s.cfd.forcing, f);
+    EXPECT_NE(resolved_toml(s).find("forcing = \"" + f + "\""), std::string::npos) << f;
+  }
+  try {
+    read_ship_scenario(cfd, {"floodwater.cfd.forcing=step_after"});
+    ADD_FAILURE() << "an unknown forcing was accepted";
+  } catch (const seaflood::core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("floodwater.cfd.forcing"), std::string::npos) << e.what();
+  }
+}
+
 // The CFD grid's local refinement: off unless set; opening_cell_m above cell_m and an
 // expansion ratio outside (1, 2] refused by key.
 TEST(ShipScenario, CfdRefinementReadsAndRefusesByKey) {

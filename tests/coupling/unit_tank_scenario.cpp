@@ -188,6 +188,15 @@ TEST(TankScenario, OpenSideSchemeAndLoadMonitorsReadAndEvaluate) {
     const auto r = read_tank_scenario(write_case("cn-resolved.toml", resolved_toml(c)));
     EXPECT_EQ(r.vof_time, seaflood::ns::CicsamAdvection::TimeScheme::kCrankNicolson);
   }
+  EXPECT_EQ(s.forcing_time, seaflood::ns::ForcingTime::kStepStart);  // the default
+  {
+    std::string end = kOpenSide;
+    end.replace(end.find("vof_scheme = \"hric\""), 19, "forcing = \"step_end\"");
+    const auto c = read_tank_scenario(write_case("end.toml", end));
+    EXPECT_EQ(c.ns_case().forcing_time, seaflood::ns::ForcingTime::kStepEnd);
+    const auto r = read_tank_scenario(write_case("end-resolved.toml", resolved_toml(c)));
+    EXPECT_EQ(r.forcing_time, seaflood::ns::ForcingTime::kStepEnd);
+  }
   ASSERT_EQ(s.solids.size(), 1u);
   const std::vector<std::string> columns{"left.fx", "left.fz", "left.my", "w.volume", "w.xc",
                                          "w.zc",    "sea.q",   "sea.qw",  "sea.vw"};
@@ -226,6 +235,8 @@ TEST(TankScenario, OpenSideBadInputNamesFileLineKey) {
   expect_error(with("vof_scheme = \"hric\"", "vof_scheme = \"plic\""), 17, "numerics.vof_scheme");
   expect_error(with("vof_scheme = \"hric\"", "vof_scheme = \"hric\"\nvof_time = \"rk4\""), 18,
                "numerics.vof_time");
+  expect_error(with("vof_scheme = \"hric\"", "vof_scheme = \"hric\"\nforcing = \"late\""), 18,
+               "numerics.forcing");
   expect_error(with("x_max_level = 0.5\n", ""), 7, "boundaries.x_max");
   expect_error(with("x_max = \"hydrostatic\"", "x_max = \"no_slip\""), 8, "boundaries.x_max_level");
   expect_error(with("x_max_level = 0.5", "x_max_level = 1.5"), 8, "boundaries.x_max_level");
