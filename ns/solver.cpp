@@ -327,12 +327,20 @@ void Solver::reset_passed_water() {
   for (int axis = 0; axis < 3; ++axis) passed_water_[axis].setZero(case_.grid.face_count(axis));
 }
 
+namespace {
+
+// The instant of the forcing of a step of dt from t (NsCase::forcing_time).
+double forcing_instant(ForcingTime forcing, double t, double dt) {
+  return forcing == ForcingTime::kStepEnd      ? t + dt
+         : forcing == ForcingTime::kStepMiddle ? t + 0.5 * dt
+                                               : t;
+}
+
+}  // namespace
+
 double Solver::forced_at() const {
   if (step_count_ == 0) return time_;
-  const double start = time_ - last_step_;
-  return case_.forcing_time == ForcingTime::kStepEnd      ? time_
-         : case_.forcing_time == ForcingTime::kStepMiddle ? start + 0.5 * last_step_
-                                                          : start;
+  return forcing_instant(case_.forcing_time, time_ - last_step_, last_step_);
 }
 
 FrameMotion Solver::frame_motion(double time) const {
@@ -351,9 +359,7 @@ void Solver::take_step(double dt, const std::vector<unsigned char>& deep_air) {
   const RectilinearGrid& grid = case_.grid;
   // 1. The time step dt: from the cell Courant limit, Eq. (5.15) (step_limit), or less; the
   // forcing of the step taken at its start, middle or end (NsCase::forcing_time).
-  const double forced = case_.forcing_time == ForcingTime::kStepEnd      ? time_ + dt
-                        : case_.forcing_time == ForcingTime::kStepMiddle ? time_ + 0.5 * dt
-                                                                         : time_;
+  const double forced = forcing_instant(case_.forcing_time, time_, dt);
   // 2. Volume fraction, Eq. (5.3), with the divergence-free velocity of the last step
   // (inflow through a hydrostatic side carries the outside water below its level).
   open_values_ = open_boundary_values(forced);
