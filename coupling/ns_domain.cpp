@@ -116,6 +116,64 @@ bool opening_covers(const Opening& o, int axis, const Eigen::Vector3d& c, double
   return std::abs(du) <= 0.5 * o.width && std::abs(dv) <= 0.5 * o.height;
 }
 
+// Area of the disc x^2 + y^2 <= r^2 inside the rectangle [x0, x1] x [y0, y1]: the integral
+// over x of the chord between max(y0, -s) and min(y1, s), s = sqrt(r^2 - x^2), split where
+// s crosses |y0| and |y1| so that each piece is a constant or +-s, whose antiderivative is
+// (x s + r^2 asin(x / r)) / 2.
+double disc_in_rectangle(double r, double x0, double x1, double y0, double y1) {
+  x0 = std::max(x0, -r);
+  x1 = std::min(x1, r);
+  if (!(x1 > x0) || !(y1 > y0)) return 0.0;
+  auto s = [r](double x) { return std::sqrt(std::max(0.0, r * r - x * x)); };
+  auto s_integral = [r, &s](double x) {
+    return 0.5 * (x * s(x) + r * r * std::asin(std::clamp(x / r, -1.0, 1.0)));
+  };
+  std::vector<double> cuts{x0, x1};
+  for (double y : {y0, y1}) {
+    if (std::abs(y) < r) {
+      const double x = std::sqrt(r * r - y * y);
+      for (double c : {-x, x})
+        if (c > x0 && c < x1) cuts.push_back(c);
+    }
+  }
+  std::sort(cuts.begin(), cuts.end());
+  double area = 0.0;
+  for (std::size_t n = 0; n + 1 < cuts.size(); ++n) {
+    const double a = cuts[n], b = cuts[n + 1];
+    if (!(b > a)) continue;
+    const double m = 0.5 * (a + b), sm = s(m);
+    const bool top_is_s = sm<y1, bottom_is_s = -sm> y0;
+    if ((top_is_s ? sm : y1) <= (bottom_is_s ? -sm : y0)) continue;  // no chord on this piece
+    const double top = top_is_s ? s_integral(b) - s_integral(a) : y1 * (b - a);
+    const double bottom = bottom_is_s ? -(s_integral(b) - s_integral(a)) : y0 * (b - a);
+    area += top - bottom;
+  }
+  return area;
+}
+
+// The share of a face's area (the face normal to `axis` at ijk) that the opening covers, in
+// the opening's plane; 0 when the face is not in its plane (beyond half a cell along the
+// normal, unless in_plane: a shell's staircase, as opening_covers).
+double opening_share(const Opening& o, const ns::RectilinearGrid& g, int axis,
+                     const std::array<int, 3>& ijk, double half_cell, bool in_plane) {
+  if (axis != o.normal_axis) return 0.0;
+  if (!in_plane && std::abs(g.nodes(axis)[ijk[axis]] - o.centre[axis]) > half_cell) return 0.0;
+  const auto [u, v] = in_plane_axes(o);
+  const double u0 = g.nodes(u)[ijk[u]] - o.centre[u], u1 = g.nodes(u)[ijk[u] + 1] - o.centre[u];
+  const double v0 = g.nodes(v)[ijk[v]] - o.centre[v], v1 = g.nodes(v)[ijk[v] + 1] - o.centre[v];
+  const double face = (u1 - u0) * (v1 - v0);
+  double covered;
+  if (o.circular) {
+    covered = disc_in_rectangle(0.5 * o.width, u0, u1, v0, v1);
+  } else {
+    covered = std::max(0.0, std::min(u1, 0.5 * o.width) - std::max(u0, -0.5 * o.width)) *
+              std::max(0.0, std::min(v1, 0.5 * o.height) - std::max(v0, -0.5 * o.height));
+  }
+  // Edges on a node, to rounding: a whole face or none, never a sliver.
+  const double share = covered / face;
+  return share < 1e-9 ? 0.0 : share > 1.0 - 1e-9 ? 1.0 : share;
+}
+
 // Even-odd rule on a closed polygon.
 bool inside_polygon(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
   bool inside = false;
@@ -330,8 +388,12 @@ NsDomain build_ns_domain(const Compartments& compartments, const NsDomainOptions
           centre[b2] = g.centres(b2)[ijk[b2]];
           const double half_cell =
               0.5 * std::max(g.widths(axis)[below[axis]], g.widths(axis)[ijk[axis]]);
-          bool open = false;
-          for (std::size_t o = 0; o < compartments.openings.size() && !open; ++o) {
+          // The openings joining the two spaces, and the share of the face each covers:
+          // whole (its centre inside the opening) or, with partly_open_faces, the
+          // overlap of the face with the opening's rectangle or circle.
+          int owner = -1;
+          double owner_share = 0.0, share = 0.0;
+          for (std::size_t o = 0; o < compartments.openings.size(); ++o) {
             if (opening_slot[o] < 0) continue;
             const Opening& op = compartments.openings[o];
             // (the sea is -1 in an Opening, kSea here)
@@ -339,13 +401,28 @@ NsDomain build_ns_domain(const Compartments& compartments, const NsDomainOptions
             const bool joins =
                 (op.compartment[0] == space(lower) && op.compartment[1] == space(upper)) ||
                 (op.compartment[0] == space(upper) && op.compartment[1] == space(lower));
-            if (!joins || !opening_covers(op, axis, centre, half_cell, op.to_sea())) continue;
-            auto& of = d.openings[static_cast<std::size_t>(opening_slot[o])];
-            of.faces.push_back(g.face_index(axis, i, j, k));
-            of.area += g.widths(b1)[ijk[b1]] * g.widths(b2)[ijk[b2]];
-            open = true;
+            if (!joins) continue;
+            const double s_o =
+                options.partly_open_faces
+                    ? opening_share(op, g, axis, ijk, half_cell, op.to_sea())
+                    : (opening_covers(op, axis, centre, half_cell, op.to_sea()) ? 1.0 : 0.0);
+            if (s_o > owner_share) {
+              owner = static_cast<int>(o);
+              owner_share = s_o;
+            }
+            share += s_o;
+            if (!options.partly_open_faces && owner >= 0) break;  // the first covering one
           }
-          if (!open) g.set_blocked_face(axis, i, j, k);
+          share = std::min(share, 1.0);
+          if (owner < 0) {
+            g.set_blocked_face(axis, i, j, k);
+            continue;
+          }
+          // The face, its flow and its open area go to the opening covering most of it.
+          auto& of = d.openings[static_cast<std::size_t>(opening_slot[owner])];
+          of.faces.push_back(g.face_index(axis, i, j, k));
+          of.area += share * g.widths(b1)[ijk[b1]] * g.widths(b2)[ijk[b2]];
+          if (share < 1.0) g.set_open_fraction(axis, i, j, k, share);
         }
   }
   for (const auto& of : d.openings) {

@@ -34,6 +34,11 @@ struct NsDomainOptions {
   double opening_cell = 0.0;  // m; 0 (or >= cell): no refinement
   double expansion = 1.2;     // width ratio of neighbouring cells away from a refined zone
   std::optional<double> refine_level_z;  // m, a level refined like an opening (the sea's)
+  // A face that an opening's edge cuts is open over the share the opening covers
+  // (ns::RectilinearGrid::open_fraction), so the opening keeps its own area on any grid;
+  // false: whole faces, open where the face's centre lies in the opening (the records made
+  // before 2026-12-25).
+  bool partly_open_faces = true;
   // Compartments to include, by name; empty: all of the file's.
   std::vector<std::string> compartments;
   // The sea around the damage (thesis Fig. 6.1): a box in ship axes whose cells outside
@@ -82,9 +87,11 @@ struct NsDomain {
 // the domain that covers no grid face; std::invalid_argument for a non-positive cell or a
 // sea box that holds no sea cell. Openings to compartments left out stay closed, and so do
 // those to the sea without a sea box (the intact ship with water, thesis Sec. 9.3.3). An
-// opening to the sea is open on every face between its compartment and the sea whose
-// centre projects into the opening's rectangle or circle (in its plane: the shell may be a
-// staircase of cells, as at a bilge); an internal one on the faces of its plane.
+// opening to the sea opens the faces between its compartment and the sea that its
+// rectangle or circle covers, projected in its plane (the shell may be a staircase of
+// cells, as at a bilge); an internal one the faces of its plane (within half a cell). Each
+// face is open over the share the opening covers (partly_open_faces) or, with whole faces,
+// wholly where its centre lies in the opening.
 //
 // A point inside the hull: inside the polygon of the nearest station's section closed
 // across its deck edges (the sea box around a damage lies where the hull is prismatic).

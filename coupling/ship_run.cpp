@@ -340,6 +340,7 @@ std::unique_ptr<FloodwaterModel> make_cfd_floodwater(const ShipSetup& setup,
   c.domain.cell = sc.cfd.cell_m;
   c.domain.opening_cell = sc.cfd.opening_cell_m;
   c.domain.expansion = sc.cfd.expansion;
+  c.domain.partly_open_faces = sc.cfd.opening_faces == "partly_open";
   c.domain.compartments = sc.cfd.compartments;
   if (c.domain.compartments.empty()) {
     for (std::size_t k = 0; k < cs.compartments.size(); ++k) {

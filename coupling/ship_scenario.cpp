@@ -117,6 +117,10 @@ ShipScenario read_ship_scenario(const std::filesystem::path& file,
       if (cfd.face_weight != "level" && cfd.face_weight != "arithmetic") {
         c->fail("face_weight", "unknown '" + cfd.face_weight + "' (level | arithmetic)");
       }
+      cfd.opening_faces = c->string_or("opening_faces", cfd.opening_faces);
+      if (cfd.opening_faces != "partly_open" && cfd.opening_faces != "whole") {
+        c->fail("opening_faces", "unknown '" + cfd.opening_faces + "' (partly_open | whole)");
+      }
       cfd.forcing = c->string_or("forcing", cfd.forcing);
       if (cfd.forcing != "step_start" && cfd.forcing != "step_middle" &&
           cfd.forcing != "step_end") {
@@ -371,6 +375,7 @@ std::string resolved_toml(const ShipScenario& s) {
       << "   # relative residual of cg and cg_mg\n"
       << "sea_extent_m = " << s.cfd.sea_extent_m << "   # the sea box around the damage\n"
       << "face_weight = \"" << s.cfd.face_weight << "\"   # level | arithmetic\n"
+      << "opening_faces = \"" << s.cfd.opening_faces << "\"   # partly_open | whole\n"
       << "forcing = \"" << s.cfd.forcing << "\"   # step_start | step_middle | step_end\n"
       << "air = \"" << s.cfd.air << "\"   # isothermal | adiabatic | incompressible\n"
       << "open_inflow = \"" << s.cfd.open_inflow << "\"   # total_pressure | static\n";

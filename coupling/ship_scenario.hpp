@@ -82,6 +82,11 @@ struct ShipScenario {
     // The faces' weight (ns/mixture.hpp): "level" (at rest to round-off when heeled) or
     // "arithmetic" (the face density; spurious currents when gravity is oblique to the grid).
     std::string face_weight = "level";
+    // The faces an opening's edge cuts (ns_domain.hpp partly_open_faces): "partly_open"
+    // (default: open over the share the opening covers, so each opening keeps its own area)
+    // or "whole" (open where the face's centre lies in the opening: the records before
+    // 2026-12-25, docs/validation/cfd-coupling.md).
+    std::string opening_faces = "partly_open";
     // When within each NS step the ship's motion is felt (ns::ForcingTime): "step_start"
     // (t^n), "step_middle" or "step_end" (t^n+1, the leapfrog's).
     std::string forcing = "step_start";

@@ -124,7 +124,8 @@ void CicsamAdvection::face_fluxes(const std::array<Eigen::VectorXd, 3>& velocity
           const FaceKind kind = faces_.kind(axis, f);
           if (kind == FaceKind::kWall) continue;
           const std::array<int, 3> ijk{i, j, k};
-          const double area = g.widths(other1)[ijk[other1]] * g.widths(other2)[ijk[other2]];
+          const double area = g.open_fraction(axis, f) * g.widths(other1)[ijk[other1]] *
+                              g.widths(other2)[ijk[other2]];
           const double volume_flux = velocity[axis][f] * area * dt;
           const int lower = faces_.lower_cell(axis, i, j, k);
           const int upper = faces_.upper_cell(axis, i, j, k);

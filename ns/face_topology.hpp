@@ -44,7 +44,8 @@ struct OpenFace {
   std::array<int, 3> ijk{};  // face position; ijk[axis] runs 0..cells(axis)
   FaceKind kind = FaceKind::kInterior;
   int lower = -1, upper = -1;  // cells either side, -1 outside the domain
-  double area = 0.0;           // m^2
+  double area = 0.0;           // m^2, the open part (open_fraction x the face's area)
+  double open_fraction = 1.0;  // RectilinearGrid::open_fraction
 };
 
 // Calls visit(const OpenFace&) for every face that is not a wall, axis by axis in
@@ -66,7 +67,8 @@ void for_each_open_face(const RectilinearGrid& grid, const FaceTopology& faces, 
           of.ijk = {i, j, k};
           of.lower = faces.lower_cell(axis, i, j, k);
           of.upper = faces.upper_cell(axis, i, j, k);
-          of.area = grid.widths(b1)[of.ijk[b1]] * grid.widths(b2)[of.ijk[b2]];
+          of.open_fraction = grid.open_fraction(axis, of.face);
+          of.area = of.open_fraction * grid.widths(b1)[of.ijk[b1]] * grid.widths(b2)[of.ijk[b2]];
           visit(of);
         }
   }

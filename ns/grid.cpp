@@ -79,6 +79,23 @@ int RectilinearGrid::cell_containing(const Eigen::Vector3d& point) const {
   return cell_index(ijk[0], ijk[1], ijk[2]);
 }
 
+void RectilinearGrid::set_open_fraction(int axis, int i, int j, int k, double share) {
+  const int face = face_index(axis, i, j, k);
+  blocked_[axis][face] = share <= 0.0 ? 1 : 0;
+  const double open = share > 0.0 && share < 1.0 ? share : 1.0;
+  if (open < 1.0 && open_fraction_[axis].empty()) {
+    open_fraction_[axis].assign(static_cast<std::size_t>(face_count(axis)), 1.0);
+  }
+  if (!open_fraction_[axis].empty()) open_fraction_[axis][face] = open;
+}
+
+bool RectilinearGrid::has_partly_open_faces() const {
+  for (const auto& shares : open_fraction_)
+    for (double s : shares)
+      if (s < 1.0) return true;
+  return false;
+}
+
 int RectilinearGrid::face_count(int axis) const {
   const auto dims = face_dims(axis);
   return dims[0] * dims[1] * dims[2];

@@ -96,12 +96,26 @@ class RectilinearGrid {
   // Number of blocked faces over all axes.
   long blocked_face_count() const;
 
+  // A partly open face (an opening whose edge cuts the face, or smaller than it): the share
+  // of its area that is open, 1 for every face not set. The solver's face sums (volume flux,
+  // the pressure equation's coefficient, the flow monitors) take share x area, area
+  // porosity at the faces as in Hirt and Sicilian's FAVOR (1985); the face's velocity is the
+  // velocity through the open part, and the rest of the face is a plate, loaded as one
+  // (ns::wall_load). A share <= 0 blocks the face, >= 1 opens it whole; docs/ns.md.
+  void set_open_fraction(int axis, int i, int j, int k, double share);
+  double open_fraction(int axis, int face) const {
+    return open_fraction_[axis].empty() ? 1.0 : open_fraction_[axis][face];
+  }
+  // Whether any face is partly open.
+  bool has_partly_open_faces() const;
+
  private:
   std::array<Eigen::VectorXd, 3> nodes_, centres_, widths_;
   std::array<int, 3> cell_counts_{};
   std::array<int, 3> cell_strides_{};
   std::vector<std::uint8_t> solid_;
   std::array<std::vector<std::uint8_t>, 3> blocked_;
+  std::array<std::vector<double>, 3> open_fraction_;  // empty until a face is partly open
 };
 
 }  // namespace seaflood::ns

@@ -124,8 +124,13 @@ WallLoad wall_load(const RectilinearGrid& grid, const FaceTopology& faces,
         for (int i = 0; i < dims[0]; ++i) {
           const std::array<int, 3> ijk{i, j, k};
           if (side >= 0 && ijk[axis] != (side % 2 == 1 ? grid.cells(axis) : 0)) continue;
-          const FaceKind kind = faces.kind(axis, grid.face_index(axis, i, j, k));
-          if (kind == FaceKind::kOpen || (kind == FaceKind::kInterior && wetted_by == nullptr)) {
+          const int face = grid.face_index(axis, i, j, k);
+          const FaceKind kind = faces.kind(axis, face);
+          // The plate's share of a partly open interior face (RectilinearGrid::open_fraction).
+          const double plate_share =
+              kind == FaceKind::kInterior ? 1.0 - grid.open_fraction(axis, face) : 1.0;
+          if (kind == FaceKind::kOpen ||
+              (kind == FaceKind::kInterior && wetted_by == nullptr && plate_share == 0.0)) {
             continue;
           }
           const int lo = faces.lower_cell(axis, i, j, k), up = faces.upper_cell(axis, i, j, k);
@@ -134,12 +139,15 @@ WallLoad wall_load(const RectilinearGrid& grid, const FaceTopology& faces,
           const bool up_fluid =
               up >= 0 && !grid.is_solid(up) && (wetted_by == nullptr || (*wetted_by)[up] != 0);
           if (!lo_fluid && !up_fluid) continue;  // inside a solid, or not wetted by those cells
-          // An interior face is loaded only where it bounds the wetted cells (lo_fluid !=
-          // up_fluid): a compartment's damage opening to the sea.
-          if (kind == FaceKind::kInterior && lo_fluid == up_fluid) continue;
+          // An interior face is loaded whole where it bounds the wetted cells (lo_fluid !=
+          // up_fluid): a compartment's damage opening to the sea. Between two wetted cells
+          // only the plate's share of a partly open face is loaded, from both sides.
+          if (kind == FaceKind::kInterior && lo_fluid == up_fluid && plate_share == 0.0) continue;
           const Eigen::Vector3d centre = face_centre(grid, axis, ijk);
           if (!in_box(centre, lower, upper)) continue;
-          const double area = grid.widths(b1)[ijk[b1]] * grid.widths(b2)[ijk[b2]];
+          const double area =
+              (kind == FaceKind::kInterior && lo_fluid == up_fluid ? plate_share : 1.0) *
+              grid.widths(b1)[ijk[b1]] * grid.widths(b2)[ijk[b2]];
           // Each wetted side of the face pushes on it: one side for a wall face of a solid
           // cell or the domain, both sides for a plate (a blocked face between two fluid
           // cells), whose load is the pressure difference across it.
@@ -179,7 +187,8 @@ OpenSideFlow open_side_flow(const RectilinearGrid& grid, const FaceTopology& fac
       if (!in_box(face_centre(grid, axis, ijk), lower, upper)) continue;
       const int inside = at_upper ? faces.lower_cell(axis, ijk[0], ijk[1], ijk[2])
                                   : faces.upper_cell(axis, ijk[0], ijk[1], ijk[2]);
-      const double area = grid.widths(b1)[ijk[b1]] * grid.widths(b2)[ijk[b2]];
+      const double area =
+          grid.open_fraction(axis, f) * grid.widths(b1)[ijk[b1]] * grid.widths(b2)[ijk[b2]];
       const double inflow = (at_upper ? -1.0 : 1.0) * velocity[axis][f] * area;
       // The same choice of alpha as CicsamAdvection::advance on an open face.
       const double alpha_f = inflow > 0.0
@@ -244,7 +253,8 @@ OpenSideFlow section_flow(const RectilinearGrid& grid, const FaceTopology& faces
       const int f = grid.face_index(axis, ijk[0], ijk[1], ijk[2]);
       if (faces.kind(axis, f) != FaceKind::kInterior) continue;
       if (!in_box(face_centre(grid, axis, ijk), lower, upper)) continue;
-      const double area = grid.widths(b1)[ijk[b1]] * grid.widths(b2)[ijk[b2]];
+      const double area =
+          grid.open_fraction(axis, f) * grid.widths(b1)[ijk[b1]] * grid.widths(b2)[ijk[b2]];
       const double q = velocity[axis][f] * area;
       const int donor = q >= 0.0 ? faces.lower_cell(axis, ijk[0], ijk[1], ijk[2])
                                  : faces.upper_cell(axis, ijk[0], ijk[1], ijk[2]);

@@ -19,7 +19,9 @@ void for_each_cell_rate(const RectilinearGrid& grid, const FaceTopology& faces,
   const int n = grid.cell_count();
   std::vector<double> outflow(static_cast<size_t>(n), 0.0), inflow(static_cast<size_t>(n), 0.0);
   for_each_open_face(grid, faces, [&](const OpenFace& of) {
-    const double q = velocity[of.axis][of.face] * of.area;
+    // The whole face's area: through a partly open face the velocity, not the smaller
+    // flux, is what the explicit momentum advection must keep under a cell per step.
+    const double q = velocity[of.axis][of.face] * of.area / of.open_fraction;
     if (of.lower >= 0) (q > 0.0 ? outflow : inflow)[of.lower] += std::abs(q);
     if (of.upper >= 0) (q > 0.0 ? inflow : outflow)[of.upper] += std::abs(q);
   });

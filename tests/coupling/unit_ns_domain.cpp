@@ -2,7 +2,9 @@
 // compartments, openings as unblocked faces, and the bad input named.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include "core/input_error.hpp"
 #include "coupling/ns_domain.hpp"
@@ -150,10 +152,12 @@ TEST(NsDomain, BadInputNamesTheEntry) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), "nothing");
   }
-  // The box barge's 20 mm pipes cover no face centre of a 50 mm grid.
+  // The box barge's 20 mm pipes cover no face centre of a 50 mm grid: with whole faces
+  // they are refused; partly open, the pipe is the share of the faces it covers.
   const Compartments barge =
       read_compartments(fs::path(SEAFLOOD_SOURCE_DIR) / "hulls/box-barge/compartments.toml");
   o.compartments = {"DB1", "DB2"};
+  o.partly_open_faces = false;
   try {
     build_ns_domain(barge, o);
     FAIL() << "no error for an opening smaller than a cell";
@@ -161,6 +165,10 @@ TEST(NsDomain, BadInputNamesTheEntry) {
     EXPECT_EQ(e.key(), "db1_db2");
     EXPECT_NE(std::string(e.what()).find("covers no face"), std::string::npos) << e.what();
   }
+  o.partly_open_faces = true;
+  const NsDomain pipe = build_ns_domain(barge, o);
+  ASSERT_EQ(pipe.openings.size(), 1u);
+  EXPECT_NEAR(pipe.openings[0].area, 0.25 * std::numbers::pi * 0.02 * 0.02, 1e-15);
   // A compartment thinner than half a cell (its wall planes merged) holds no cell centre.
   Compartments thin = good();
   thin.compartments.resize(1);
@@ -250,4 +258,51 @@ TEST(NsDomain, NodesLieOnFacePlanesNotOnTheTipOfABilge) {
   EXPECT_FALSE(has_node(1, 13.4378));
   EXPECT_FALSE(has_node(1, -13.4378));
   EXPECT_GT(d.grid.widths(1).minCoeff(), 0.3);
+}
+
+// Partly open faces (ns_domain.hpp partly_open_faces, the default): on 0.03 m cells no node
+// lies on the door's edges (y = +-0.1, z = 0.05 and 0.15), yet its faces' open area is its
+// 0.02 m^2 to round-off, and a circular door of 0.08 m diameter keeps pi d^2 / 4 (the disc's
+// overlap with each face in closed form). Whole faces, open where their centre lies in the
+// door, give 6 x 3 faces of 1/34 m (0.0156 m^2, 22% short) and 2 x 3 for the circle
+// (0.00519 m^2, 3% over its 0.00503).
+TEST(NsDomain, PartlyOpenFacesKeepEachOpeningsOwnArea) {
+  Compartments cs = good();
+  NsDomainOptions o;
+  o.cell = 0.03;
+  const NsDomain d = build_ns_domain(cs, o);
+  ASSERT_EQ(d.openings.size(), 1u);
+  EXPECT_NEAR(d.openings[0].area, 0.02, 1e-14);
+  const auto& g = d.grid;
+  double open = 0.0;
+  int partly = 0;
+  for (int f : d.openings[0].faces) {
+    const auto dims = g.face_dims(0);
+    const int j = (f / dims[0]) % dims[1], k = f / (dims[0] * dims[1]);
+    const double share = g.open_fraction(0, f);
+    EXPECT_GT(share, 0.0);
+    EXPECT_LE(share, 1.0);
+    EXPECT_FALSE(g.is_blocked_face(0, f));
+    partly += share < 1.0 ? 1 : 0;
+    open += share * g.widths(1)[j] * g.widths(2)[k];
+  }
+  EXPECT_NEAR(open, 0.02, 1e-14);
+  EXPECT_EQ(d.openings[0].faces.size(), 8u * 5u);  // 6 x 3 whole, cut ones around them
+  EXPECT_EQ(partly, 8 * 5 - 6 * 3);
+
+  NsDomainOptions whole = o;
+  whole.partly_open_faces = false;
+  const NsDomain w = build_ns_domain(cs, whole);
+  EXPECT_EQ(w.openings[0].faces.size(), 6u * 3u);
+  EXPECT_FALSE(w.grid.has_partly_open_faces());
+  EXPECT_NEAR(w.openings[0].area, 18.0 * std::pow(1.0 / 34.0, 2), 1e-14);
+
+  Opening& door = cs.openings[0];
+  door.circular = true;
+  door.width = door.height = 0.08;
+  door.area = 0.25 * std::numbers::pi * 0.08 * 0.08;
+  const NsDomain c = build_ns_domain(cs, o);
+  EXPECT_NEAR(c.openings[0].area, door.area, 1e-15);
+  const NsDomain cw = build_ns_domain(cs, whole);
+  EXPECT_EQ(cw.openings[0].faces.size(), 6u);
 }

@@ -156,6 +156,25 @@ TEST(ShipScenario, CfdForcingTimeReadsAndRefusesByKey) {
   }
 }
 
+// How the faces an opening's edge cuts are opened: partly (the default) or whole, written
+// to resolved.toml; anything else refused by key.
+TEST(ShipScenario, CfdOpeningFacesReadsAndRefusesByKey) {
+  const fs::path cfd = fs::path(SEAFLOOD_SOURCE_DIR) / "scenarios/prr1-like-damaged-decay-cfd.toml";
+  EXPECT_EQ(read_ship_scenario(cfd).cfd.opening_faces, "partly_open");
+  for (const std::string f : {"partly_open", "whole"}) {
+    const auto s = read_ship_scenario(cfd, {"floodwater.cfd.opening_faces=" + f});
+    EXPECT_EQ(s.cfd.opening_faces, f);
+    EXPECT_NE(resolved_toml(s).find("opening_faces = \"" + f + "\""), std::string::npos) << f;
+  }
+  try {
+    read_ship_scenario(cfd, {"floodwater.cfd.opening_faces=half"});
+    ADD_FAILURE() << "an unknown opening_faces was accepted";
+  } catch (const seaflood::core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("floodwater.cfd.opening_faces"), std::string::npos)
+        << e.what();
+  }
+}
+
 // The CFD grid's local refinement: off unless set; opening_cell_m above cell_m and an
 // expansion ratio outside (1, 2] refused by key.
 TEST(ShipScenario, CfdRefinementReadsAndRefusesByKey) {

@@ -78,5 +78,32 @@ TEST(FaceTopology, SolidCellsMakeWallsAndAnOpenTopMakesOpenFaces) {
   EXPECT_EQ(faces.kind(1, grid.face_index(1, 2, 1, 2)), FaceKind::kWall);
 }
 
+// A partly open face (RectilinearGrid::set_open_fraction) is an interior face whose area in
+// every face sum is its open share; a share of 0 blocks it, 1 opens it whole again.
+TEST(FaceTopology, APartlyOpenFaceCountsItsOpenShareOfTheArea) {
+  auto grid = RectilinearGrid::uniform({0, 0, 0}, {1, 1, 1}, {4, 1, 4});
+  EXPECT_FALSE(grid.has_partly_open_faces());
+  grid.set_open_fraction(0, 2, 0, 1, 0.25);
+  grid.set_open_fraction(0, 2, 0, 2, 0.0);
+  grid.set_open_fraction(0, 2, 0, 3, 0.6);
+  grid.set_open_fraction(0, 2, 0, 3, 1.0);
+  EXPECT_TRUE(grid.has_partly_open_faces());
+  EXPECT_DOUBLE_EQ(grid.open_fraction(0, grid.face_index(0, 2, 0, 1)), 0.25);
+  EXPECT_TRUE(grid.is_blocked_face(0, grid.face_index(0, 2, 0, 2)));
+  EXPECT_DOUBLE_EQ(grid.open_fraction(0, grid.face_index(0, 2, 0, 3)), 1.0);
+  const FaceTopology faces(grid, DomainBoundaries{});
+  EXPECT_EQ(faces.kind(0, grid.face_index(0, 2, 0, 1)), FaceKind::kInterior);
+  EXPECT_EQ(faces.kind(0, grid.face_index(0, 2, 0, 2)), FaceKind::kWall);
+  int seen = 0;
+  for_each_open_face(grid, faces, [&](const OpenFace& of) {
+    if (of.axis != 0 || of.ijk[0] != 2) return;
+    ++seen;
+    const double whole = 1.0 * 0.25;  // dy dz (one cell of 1 m along y)
+    EXPECT_DOUBLE_EQ(of.area, (of.ijk[2] == 1 ? 0.25 : 1.0) * whole) << "k = " << of.ijk[2];
+    EXPECT_DOUBLE_EQ(of.open_fraction, of.ijk[2] == 1 ? 0.25 : 1.0);
+  });
+  EXPECT_EQ(seen, 3);  // k = 0, 1, 3; k = 2 is blocked
+}
+
 }  // namespace
 }  // namespace seaflood::ns

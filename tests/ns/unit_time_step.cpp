@@ -34,6 +34,20 @@ TEST(TimeStep, CourantLimitOfEq515) {
                std::invalid_argument);
 }
 
+// Through a partly open face the velocity is the open part's: the limit counts the face's
+// whole area, as the momentum advection of that velocity needs, not its smaller flux.
+TEST(TimeStep, APartlyOpenFaceCountsItsVelocityOverTheWholeFace) {
+  auto grid = RectilinearGrid::uniform({0, 0, 0}, {1, 1, 1}, {2, 1, 1});
+  grid.set_open_fraction(0, 1, 0, 0, 0.1);
+  const FaceTopology faces(grid, DomainBoundaries{});
+  std::array<Eigen::VectorXd, 3> velocity{Eigen::VectorXd::Zero(grid.face_count(0)),
+                                          Eigen::VectorXd::Zero(grid.face_count(1)),
+                                          Eigen::VectorXd::Zero(grid.face_count(2))};
+  velocity[0][grid.face_index(0, 1, 0, 0)] = 3.0;
+  // 3 m/s over the 0.5 m cell: 6 1/s, not the 0.6 of the open tenth's flux.
+  EXPECT_NEAR(max_courant_rate(grid, faces, velocity), 6.0, 1e-12);
+}
+
 TEST(TimeStep, ViscousLimitUsesTheLargestKinematicViscosity) {
   const auto grid = RectilinearGrid::uniform({0, 0, 0}, {1, 1, 1}, {100, 1, 100});
   // Air: nu = 1.8e-5 m^2/s; h = 0.01 m, two resolved axes: dt = h^2 / (4 nu).

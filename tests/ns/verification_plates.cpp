@@ -6,6 +6,9 @@
 #include "ns/solver.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <iostream>
+#include <vector>
 
 namespace seaflood::ns {
 namespace {
@@ -117,6 +120,63 @@ TEST(Plates, AnOpeningInThePlateLetsTheLevelsMeet) {
   EXPECT_NEAR(left, 0.45, 0.03);
   EXPECT_NEAR(right, 0.45, 0.03);
   EXPECT_NEAR(water_inventory(g, solver.fields().alpha).volume, total0, 1e-9 * total0);
+}
+
+// A partly open face's plate share carries the pressure difference across it; where the
+// wetted cells end at the face (a damage opening to the sea) the whole face is loaded from
+// the wetted side, as a whole open face is. Two cells of 0.5 x 1 x 1 m, 1000 Pa in the
+// first, 0 in the second, no density (no half-cell extrapolation): a quarter open leaves
+// 750 N on the plate.
+TEST(Plates, APartlyOpenFaceLoadsItsPlateShare) {
+  auto grid = RectilinearGrid::uniform({0, 0, 0}, {1, 1, 1}, {2, 1, 1});
+  grid.set_open_fraction(0, 1, 0, 0, 0.25);
+  const FaceTopology faces(grid, DomainBoundaries{});
+  const Eigen::VectorXd pressure = (Eigen::VectorXd(2) << 1000.0, 0.0).finished();
+  const Eigen::VectorXd density = Eigen::VectorXd::Zero(2);
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  // Only the inner face: the domain's walls at x = 0 and 1 are outside the box.
+  const Eigen::Vector3d lower(0.4, -1, -1), upper(0.6, 2, 2);
+  const auto plate = wall_load(grid, faces, pressure, density, zero, lower, upper, -1, zero);
+  EXPECT_NEAR(plate.force.x(), 750.0, 1e-9);
+  const std::vector<std::uint8_t> first_only{1, 0};
+  const auto opening =
+      wall_load(grid, faces, pressure, density, zero, lower, upper, -1, zero, &first_only);
+  EXPECT_NEAR(opening.force.x(), 1000.0, 1e-9);
+}
+
+// An opening whose edges cut faces passes the water of an opening of its area. Two pools
+// (0.6 and 0.2 m) either side of a plate on 0.02 m cells, a gap in the plate near its foot,
+// water through it over the first 0.3 s (the head falls from 0.4 to about 0.3 m):
+// - 0.01 to 0.05 m (faces half, whole, half open) against 0.02 to 0.06 m (two whole faces),
+//   the same 0.04 m: within 5% (measured 2.3%; the gaps differ in their clearance above the
+//   floor and in how their edges contract the jet on two or three cells, which a gap at the
+//   floor changes by 9%);
+// - 0.02 to 0.05 m (whole, half): between the gaps of one and two whole faces, its water
+//   within a quarter of their difference of their mean (measured 9% of it above: the water per area
+//   falls as a gap widens, 0.58, 0.58 and 0.54 m^2/m^2 here), where whole faces, open where
+//   their centre lies in the gap, could only give one of the two.
+TEST(Plates, APartlyOpenGapPassesTheWaterOfAGapOfItsArea) {
+  auto passed = [](const std::vector<double>& shares) {
+    NsCase c = divided_tank(1.0, 0.5, 0.6, 0.2, 50, 50);
+    for (int k = 0; k < static_cast<int>(shares.size()); ++k)
+      c.grid.set_open_fraction(0, 25, 0, k, shares[static_cast<std::size_t>(k)]);
+    Solver solver(c);
+    const auto right = [&] {
+      return water_inventory(solver.grid(), solver.fields().alpha, {0.5, 0, 0}, {1, 1, 1}).volume;
+    };
+    const double right0 = right();
+    solver.advance_to(0.3);
+    return right() - right0;
+  };
+  const double partly_04 = passed({0.5, 1, 0.5}), whole_04 = passed({0, 1, 1});
+  EXPECT_NEAR(partly_04, whole_04, 0.05 * whole_04);
+  const double one = passed({0, 1}), two = whole_04, partly_03 = passed({0, 1, 0.5});
+  EXPECT_GT(partly_03, one);
+  EXPECT_LT(partly_03, two);
+  EXPECT_NEAR(partly_03, 0.5 * (one + two), 0.25 * (two - one));
+  std::cout << "water through the gap in 0.3 s (m^2 per m of y): 0.04 m partly open " << partly_04
+            << ", whole " << whole_04 << "; 0.02 m " << one << ", 0.03 m partly open " << partly_03
+            << "\n";
 }
 
 }  // namespace

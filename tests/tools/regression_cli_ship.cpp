@@ -166,11 +166,13 @@ TEST(CliShip, CfdFloodwaterRunsTheIntactShipWithWater) {
   r = run("run " + (a / "resolved.toml").string() + " --out " + b.string());
   ASSERT_EQ(r.status, 0) << r.output;  // (its numbers: 12 digits, so the same to ~1e-9)
 
-  // The damaged ship's 0.8 x 0.6 m manholes cover no face of a 1 m grid: refused by name.
+  // The damaged ship's 0.8 x 0.6 m manholes cover no face centre of a 1 m grid: with whole
+  // faces they are refused by name (partly open faces, the default, give them their area).
   const auto bad = fresh("seaflood-cli-cfd-bad");
   r = run("run " + kScen + "prr1-like-damaged-decay-quasistatic.toml" + kSmallDb +
           " --set floodwater.model=cfd --set time.coupling_step=0.05" +
-          " --set floodwater.cfd.cell_m=1.0 --out " + bad.string());
+          " --set floodwater.cfd.cell_m=1.0 --set floodwater.cfd.opening_faces=whole --out " +
+          bad.string());
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("db_hold_1"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("covers no face"), std::string::npos) << r.output;
