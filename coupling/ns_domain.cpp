@@ -428,11 +428,14 @@ NsDomain build_ns_domain(const Compartments& compartments, const NsDomainOptions
   for (const auto& of : d.openings) {
     if (of.faces.empty()) {
       const Opening& op = compartments.openings[static_cast<std::size_t>(of.opening)];
-      throw core::InputError(file, 0, op.name,
-                             "the opening covers no face between " + op.connects[0] + " and " +
-                                 op.connects[1] + " on the NS grid at cell " +
-                                 std::to_string(options.cell) +
-                                 " m (is it on their common wall? is it smaller than a cell?)");
+      throw core::InputError(
+          file, 0, op.name,
+          "the opening covers no face between " + op.connects[0] + " and " + op.connects[1] +
+              " on the NS grid at cell " + std::to_string(options.cell) +
+              (options.partly_open_faces ? " m (is it on their common wall?)"
+                                         : " m (is it on their common wall? is it smaller than a "
+                                           "cell? opening_faces = \"partly_open\" opens a share "
+                                           "of a face)"));
     }
   }
   return d;
