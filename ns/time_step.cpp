@@ -12,23 +12,34 @@ namespace seaflood::ns {
 
 namespace {
 
-// visit(cell, rate) for every fluid cell, rate = max(outflow, inflow) / V (1/s).
+// visit(cell, rate) for every fluid cell, rate = max(outflow, inflow) / V (1/s). A partly
+// open face's velocity, the open part's, is larger than its flux says: the rate is also at
+// least that velocity over the whole face, |u| A / V, which the explicit momentum advection
+// of that velocity needs (without counting it into the flux sums twice: the cells beside a
+// damage's cut faces then halved the box barge's step).
 template <class Visit>
 void for_each_cell_rate(const RectilinearGrid& grid, const FaceTopology& faces,
                         const std::array<Eigen::VectorXd, 3>& velocity, Visit&& visit) {
   const int n = grid.cell_count();
   std::vector<double> outflow(static_cast<size_t>(n), 0.0), inflow(static_cast<size_t>(n), 0.0);
+  std::vector<double> partly;  // per cell, the largest |u| A of its partly open faces
+  if (grid.has_partly_open_faces()) partly.assign(static_cast<size_t>(n), 0.0);
   for_each_open_face(grid, faces, [&](const OpenFace& of) {
-    // The whole face's area: through a partly open face the velocity, not the smaller
-    // flux, is what the explicit momentum advection must keep under a cell per step.
-    const double q = velocity[of.axis][of.face] * of.area / of.open_fraction;
+    const double q = velocity[of.axis][of.face] * of.area;
     if (of.lower >= 0) (q > 0.0 ? outflow : inflow)[of.lower] += std::abs(q);
     if (of.upper >= 0) (q > 0.0 ? inflow : outflow)[of.upper] += std::abs(q);
+    if (of.open_fraction < 1.0) {
+      const double whole = std::abs(q) / of.open_fraction;
+      for (const int c : {of.lower, of.upper})
+        if (c >= 0) partly[c] = std::max(partly[c], whole);
+    }
   });
   for (int c = 0; c < n; ++c) {
     if (grid.is_solid(c)) continue;
     const auto [i, j, k] = grid.cell_ijk(c);
-    visit(c, std::max(outflow[c], inflow[c]) / grid.cell_volume(i, j, k));
+    double q = std::max(outflow[c], inflow[c]);
+    if (!partly.empty()) q = std::max(q, partly[c]);
+    visit(c, q / grid.cell_volume(i, j, k));
   }
 }
 

@@ -34,17 +34,24 @@ TEST(TimeStep, CourantLimitOfEq515) {
                std::invalid_argument);
 }
 
-// Through a partly open face the velocity is the open part's: the limit counts the face's
-// whole area, as the momentum advection of that velocity needs, not its smaller flux.
+// Through a partly open face the velocity is the open part's: the limit counts that
+// velocity over the face's whole area, as the momentum advection needs, not its smaller
+// flux; the cells' flux sums take the flux, so a cell fed through it and through a whole
+// face is not counted twice.
 TEST(TimeStep, APartlyOpenFaceCountsItsVelocityOverTheWholeFace) {
-  auto grid = RectilinearGrid::uniform({0, 0, 0}, {1, 1, 1}, {2, 1, 1});
-  grid.set_open_fraction(0, 1, 0, 0, 0.1);
+  auto grid = RectilinearGrid::uniform({0, 0, 0}, {1, 1, 1}, {2, 1, 2});
+  grid.set_open_fraction(0, 1, 0, 1, 0.1);  // between cells (0, 0, 1) and (1, 0, 1)
   const FaceTopology faces(grid, DomainBoundaries{});
   std::array<Eigen::VectorXd, 3> velocity{Eigen::VectorXd::Zero(grid.face_count(0)),
                                           Eigen::VectorXd::Zero(grid.face_count(1)),
                                           Eigen::VectorXd::Zero(grid.face_count(2))};
-  velocity[0][grid.face_index(0, 1, 0, 0)] = 3.0;
+  velocity[0][grid.face_index(0, 1, 0, 1)] = 3.0;  // into (1, 0, 1) through the open tenth
   // 3 m/s over the 0.5 m cell: 6 1/s, not the 0.6 of the open tenth's flux.
+  EXPECT_NEAR(max_courant_rate(grid, faces, velocity), 6.0, 1e-12);
+  // (1, 0, 1) also fed from below at 1 m/s: its inflow is 0.15 + 0.5 m^3/s, under the
+  // partly open face's 3 m/s x 0.5 m^2 = 1.5, so still 6 1/s (counted whole into the sum,
+  // 2 m^3/s: 8 1/s).
+  velocity[2][grid.face_index(2, 1, 0, 1)] = 1.0;
   EXPECT_NEAR(max_courant_rate(grid, faces, velocity), 6.0, 1e-12);
 }
 
