@@ -86,14 +86,10 @@ void RectilinearGrid::set_open_fraction(int axis, int i, int j, int k, double sh
   if (open < 1.0 && open_fraction_[axis].empty()) {
     open_fraction_[axis].assign(static_cast<std::size_t>(face_count(axis)), 1.0);
   }
-  if (!open_fraction_[axis].empty()) open_fraction_[axis][face] = open;
-}
-
-bool RectilinearGrid::has_partly_open_faces() const {
-  for (const auto& shares : open_fraction_)
-    for (double s : shares)
-      if (s < 1.0) return true;
-  return false;
+  if (open_fraction_[axis].empty()) return;
+  double& stored = open_fraction_[axis][face];
+  partly_open_count_ += (open < 1.0 ? 1 : 0) - (stored < 1.0 ? 1 : 0);
+  stored = open;
 }
 
 int RectilinearGrid::face_count(int axis) const {

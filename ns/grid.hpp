@@ -101,13 +101,13 @@ class RectilinearGrid {
   // the pressure equation's coefficient, the flow monitors) take share x area, area
   // porosity at the faces as in Hirt and Sicilian's FAVOR (1985); the face's velocity is the
   // velocity through the open part, and the rest of the face is a plate, loaded as one
-  // (ns::wall_load). A share <= 0 blocks the face, >= 1 opens it whole; docs/ns.md.
+  // (ns::wall_load). A share <= 0 blocks the face, >= 1 opens it whole; docs/architecture.md.
   void set_open_fraction(int axis, int i, int j, int k, double share);
   double open_fraction(int axis, int face) const {
     return open_fraction_[axis].empty() ? 1.0 : open_fraction_[axis][face];
   }
   // Whether any face is partly open.
-  bool has_partly_open_faces() const;
+  bool has_partly_open_faces() const { return partly_open_count_ > 0; }
 
  private:
   std::array<Eigen::VectorXd, 3> nodes_, centres_, widths_;
@@ -116,6 +116,7 @@ class RectilinearGrid {
   std::vector<std::uint8_t> solid_;
   std::array<std::vector<std::uint8_t>, 3> blocked_;
   std::array<std::vector<double>, 3> open_fraction_;  // empty until a face is partly open
+  long partly_open_count_ = 0;
 };
 
 }  // namespace seaflood::ns
