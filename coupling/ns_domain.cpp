@@ -142,7 +142,8 @@ double disc_in_rectangle(double r, double x0, double x1, double y0, double y1) {
     const double a = cuts[n], b = cuts[n + 1];
     if (!(b > a)) continue;
     const double m = 0.5 * (a + b), sm = s(m);
-    const bool top_is_s = sm<y1, bottom_is_s = -sm> y0;
+    const bool top_is_s = sm < y1;
+    const bool bottom_is_s = -sm > y0;
     if ((top_is_s ? sm : y1) <= (bottom_is_s ? -sm : y0)) continue;  // no chord on this piece
     const double top = top_is_s ? s_integral(b) - s_integral(a) : y1 * (b - a);
     const double bottom = bottom_is_s ? -(s_integral(b) - s_integral(a)) : y0 * (b - a);
@@ -166,8 +167,10 @@ double opening_share(const Opening& o, const ns::RectilinearGrid& g, int axis,
   if (o.circular) {
     covered = disc_in_rectangle(0.5 * o.width, u0, u1, v0, v1);
   } else {
-    covered = std::max(0.0, std::min(u1, 0.5 * o.width) - std::max(u0, -0.5 * o.width)) *
-              std::max(0.0, std::min(v1, 0.5 * o.height) - std::max(v0, -0.5 * o.height));
+    auto overlap = [](double a0, double a1, double half) {
+      return std::max(0.0, std::min(a1, half) - std::max(a0, -half));
+    };
+    covered = overlap(u0, u1, 0.5 * o.width) * overlap(v0, v1, 0.5 * o.height);
   }
   // Edges on a node, to rounding: a whole face or none, never a sliver.
   const double share = covered / face;
