@@ -3,6 +3,7 @@
 #pragma once
 
 #include "ns/boundary_conditions.hpp"
+#include "ns/bubble_drift.hpp"
 #include "ns/cicsam.hpp"
 #include "ns/fluid_properties.hpp"
 #include "ns/frame_motion.hpp"
@@ -98,6 +99,9 @@ struct NsCase {
   PressureSolverKind pressure_solver = PressureSolverKind::kCholmod;
   double pressure_tolerance = 1e-10;  // relative residual, conjugate gradient only
   AirSettings air;
+  // The slip of water against air in mixed cells (ns/bubble_drift.hpp); off by default, the
+  // thesis's one-fluid model.
+  BubbleDrift bubble_drift;
 };
 
 }  // namespace seaflood::ns

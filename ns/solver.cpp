@@ -43,6 +43,11 @@ Solver::Solver(NsCase ns_case)
       projection_(case_.grid, faces_,
                   make_pressure_solver(case_.pressure_solver, case_.pressure_tolerance),
                   case_.boundaries.stream) {
+  if (!(case_.bubble_drift.slip_speed >= 0.0 && case_.bubble_drift.slip_speed < 10.0)) {
+    throw std::invalid_argument("NS case: the bubbles' slip speed must be in [0, 10) m/s, got " +
+                                std::to_string(case_.bubble_drift.slip_speed));
+  }
+  if (case_.bubble_drift.slip_speed > 0.0) drift_.emplace(case_.grid, faces_);
   if (!(case_.time_step.courant_limit > 0.0)) {
     throw std::invalid_argument("NS case: the Courant limit must be positive, got " +
                                 std::to_string(case_.time_step.courant_limit));
@@ -365,6 +370,13 @@ void Solver::take_step(double dt, const std::vector<unsigned char>& deep_air) {
   open_values_ = open_boundary_values(forced);
   cicsam_.advance(fields_.velocity, dt, fields_.alpha, &open_values_);
   for (int axis = 0; axis < 3; ++axis) passed_water_[axis] += cicsam_.passed_water()[axis];
+  // The water's slip against the air in mixed cells, along the apparent gravity (the
+  // uniform part of Eq. E.4) at the forcing's instant (ns/bubble_drift.hpp).
+  if (drift_) {
+    const FrameMotion motion = frame_motion(forced);
+    drift_->advance(case_.bubble_drift, motion.gravity - motion.acceleration, dt, fields_.alpha,
+                    passed_water_);
+  }
   if (case_.air.model != AirModel::kIncompressible) clip_compressed_cells();
   // 3. Mixture density and viscosity (those of t^n kept for the momentum's mass balance).
   std::swap(old_mixture_, mixture_);

@@ -1,9 +1,11 @@
 // The NS solver's time step as a fixed sequence of named phases (DESIGN.md, ns/):
-// time step (Eq. 5.15) -> alpha (CICSAM, Eq. 5.3) -> rho, mu -> momentum predictor
-// (Eq. E.1 with the body force of Eq. E.4) -> variable-density pressure projection (with
-// compressible trapped air and vents when the case asks: docs/validation/ns-trapped-air.md).
+// time step (Eq. 5.15) -> alpha (CICSAM, Eq. 5.3; the bubbles' drift if asked) -> rho, mu ->
+// momentum predictor (Eq. E.1 with the body force of Eq. E.4) -> variable-density pressure
+// projection (with compressible trapped air and vents when the case asks:
+// docs/validation/ns-trapped-air.md).
 #pragma once
 
+#include "ns/bubble_drift.hpp"
 #include "ns/cicsam.hpp"
 #include "ns/face_topology.hpp"
 #include "ns/flow_fields.hpp"
@@ -125,6 +127,7 @@ class Solver {
   FlowFields fields_;
   MixtureProperties mixture_, old_mixture_;
   CicsamAdvection cicsam_;
+  std::optional<BubbleDriftTransport> drift_;  // with NsCase::bubble_drift on
   MomentumPredictor momentum_;
   PressureProjection projection_;
   OpenBoundaryValues open_values_;
