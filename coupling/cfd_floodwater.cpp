@@ -167,6 +167,7 @@ void CfdFloodwater::make_solver() {
   c.pressure_tolerance = options_.pressure_tolerance;
   c.face_weight = options_.face_weight;
   c.forcing_time = options_.forcing_time;
+  c.bubble_drift = options_.bubble_drift;
   c.air.model = options_.air;
   c.air.vents = vents_;
   c.frame_origin = Eigen::Vector3d(0.0, 0.0, options_.design_draft);

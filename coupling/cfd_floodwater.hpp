@@ -94,6 +94,8 @@ struct CfdFloodwaterOptions {
   // the sea box, once started, never decays: the damaged prr1-like's decay grew 9 m/s
   // currents at the box's sides and 38 m/s air at its top (docs/validation/cfd-coupling.md).
   ns::OpenInflow open_inflow = ns::OpenInflow::kTotalPressure;
+  // The slip of the water against entrained air in mixed cells (ns/bubble_drift.hpp; off).
+  ns::BubbleDrift bubble_drift;
   // Forward speed U0 (m/s; thesis Sec. 6.1.6): the sea box's fore and aft sides (x, where
   // the sea reaches them) become stream sides carrying the incoming uniform flow (-U0, 0, 0)
   // in ship axes (x forward), ramped up over wave_ramp_time (10 s in calm water). The

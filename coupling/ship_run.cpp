@@ -434,6 +434,7 @@ std::unique_ptr<FloodwaterModel> make_cfd_floodwater(const ShipSetup& setup,
                                          : ns::AirModel::kIsothermal;
   c.open_inflow =
       sc.cfd.open_inflow == "static" ? ns::OpenInflow::kStatic : ns::OpenInflow::kTotalPressure;
+  c.bubble_drift.slip_speed = sc.cfd.bubble_rise_m_s;
   c.time_step.courant_limit = sc.cfd.courant;
   c.time_step.air_courant_limit = sc.cfd.air_courant;
   c.time_step.max_step = std::min(sc.cfd.max_step_s, sc.coupling_step);

@@ -117,6 +117,12 @@ ShipScenario read_ship_scenario(const std::filesystem::path& file,
       if (cfd.face_weight != "level" && cfd.face_weight != "arithmetic") {
         c->fail("face_weight", "unknown '" + cfd.face_weight + "' (level | arithmetic)");
       }
+      cfd.bubble_rise_m_s = c->number_or("bubble_rise_m_s", cfd.bubble_rise_m_s);
+      if (!(cfd.bubble_rise_m_s >= 0.0 && cfd.bubble_rise_m_s <= 1.0)) {
+        c->fail("bubble_rise_m_s",
+                "a bubble rise speed in [0, 1] m/s (0 = off; bubbles of a few "
+                "mm: about 0.25)");
+      }
       cfd.opening_faces = c->string_or("opening_faces", cfd.opening_faces);
       if (cfd.opening_faces != "partly_open" && cfd.opening_faces != "whole") {
         c->fail("opening_faces", "unknown '" + cfd.opening_faces + "' (partly_open | whole)");
@@ -378,7 +384,9 @@ std::string resolved_toml(const ShipScenario& s) {
       << "opening_faces = \"" << s.cfd.opening_faces << "\"   # partly_open | whole\n"
       << "forcing = \"" << s.cfd.forcing << "\"   # step_start | step_middle | step_end\n"
       << "air = \"" << s.cfd.air << "\"   # isothermal | adiabatic | incompressible\n"
-      << "open_inflow = \"" << s.cfd.open_inflow << "\"   # total_pressure | static\n";
+      << "open_inflow = \"" << s.cfd.open_inflow << "\"   # total_pressure | static\n"
+      << "bubble_rise_m_s = " << s.cfd.bubble_rise_m_s
+      << "   # m/s, air's slip through the water in mixed cells (0: off)\n";
     if (!s.cfd.compartments.empty()) {
       o << "compartments = ";
       list(s.cfd.compartments, true);

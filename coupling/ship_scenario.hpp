@@ -98,6 +98,9 @@ struct ShipScenario {
     // What inflow through the sea box's open sides meets (ns/boundary_conditions.hpp):
     // "total_pressure" (default: the sea at rest outside) or "static".
     std::string open_inflow = "total_pressure";
+    // m/s, the rise of air entrained in the water through it in mixed cells
+    // (ns/bubble_drift.hpp): 0 (default) is the thesis's one-fluid model, whose mixture stands.
+    double bubble_rise_m_s = 0.0;
   } cfd;
   double coupling_step = 0.02;  // s, [time] coupling_step (cfd only)
   double vtk_every = 0.0;       // s, [time] vtk_every: CFD snapshots for ParaView (0: none)

@@ -387,6 +387,13 @@ TankScenario read_tank_scenario(const std::filesystem::path& file,
     } else {
       n->fail("forcing", "unknown '" + forcing + "' (step_start | step_middle | step_end)");
     }
+    // The rise of entrained air through the water in mixed cells (ns/bubble_drift.hpp).
+    s.bubble_drift.slip_speed = n->number_or("bubble_rise_m_s", 0.0);
+    if (!(s.bubble_drift.slip_speed >= 0.0 && s.bubble_drift.slip_speed <= 1.0)) {
+      n->fail("bubble_rise_m_s",
+              "a bubble rise speed in [0, 1] m/s (0 = off; bubbles of a few "
+              "mm: about 0.25)");
+    }
     n->reject_unknown_keys();
   }
 
@@ -642,6 +649,7 @@ ns::NsCase TankScenario::ns_case() const {
   c.vof_time = vof_time;
   c.face_weight = face_weight;
   c.forcing_time = forcing_time;
+  c.bubble_drift = bubble_drift;
   c.air = air;
   const auto boxes = water;
   c.initial_water = [boxes](const Eigen::Vector3d& p) {
@@ -881,7 +889,9 @@ std::string resolved_toml(const TankScenario& s) {
     << (s.forcing_time == ns::ForcingTime::kStepEnd      ? "step_end"
         : s.forcing_time == ns::ForcingTime::kStepMiddle ? "step_middle"
                                                          : "step_start")
-    << "\"   # step_start | step_middle | step_end: when in a step the motion is felt\n\n";
+    << "\"   # step_start | step_middle | step_end: when in a step the motion is felt\n"
+    << "bubble_rise_m_s = " << s.bubble_drift.slip_speed
+    << "   # m/s, air's slip through the water in mixed cells (0: off)\n\n";
   const char* air_models[3] = {"incompressible", "isothermal", "adiabatic"};
   o << "[air]\n"
     << "model = \"" << air_models[static_cast<int>(s.air.model)]

@@ -106,6 +106,7 @@ struct TankScenario {
   ns::CicsamAdvection::TimeScheme vof_time = ns::CicsamAdvection::TimeScheme::kExplicit;
   ns::FaceWeight face_weight = ns::FaceWeight::kLevel;
   ns::ForcingTime forcing_time = ns::ForcingTime::kStepStart;  // [numerics] forcing
+  ns::BubbleDrift bubble_drift;  // [numerics] bubble_rise_m_s (ns/bubble_drift.hpp; 0: off)
   // [air] (model, atmospheric_pressure_pa, gamma) and [[vent]] tables: trapped air
   // (ns/ns_case.hpp, docs/validation/ns-trapped-air.md).
   ns::AirSettings air;

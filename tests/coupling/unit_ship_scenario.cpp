@@ -175,6 +175,23 @@ TEST(ShipScenario, CfdOpeningFacesReadsAndRefusesByKey) {
   }
 }
 
+// The bubbles' rise through the floodwater (ns/bubble_drift.hpp): off unless set, written to
+// resolved.toml, a negative speed refused by key.
+TEST(ShipScenario, CfdBubbleRiseReadsAndRefusesByKey) {
+  const fs::path cfd = fs::path(SEAFLOOD_SOURCE_DIR) / "scenarios/prr1-like-damaged-decay-cfd.toml";
+  EXPECT_EQ(read_ship_scenario(cfd).cfd.bubble_rise_m_s, 0.0);
+  const auto s = read_ship_scenario(cfd, {"floodwater.cfd.bubble_rise_m_s=0.25"});
+  EXPECT_EQ(s.cfd.bubble_rise_m_s, 0.25);
+  EXPECT_NE(resolved_toml(s).find("bubble_rise_m_s = 0.25"), std::string::npos);
+  try {
+    read_ship_scenario(cfd, {"floodwater.cfd.bubble_rise_m_s=-1"});
+    ADD_FAILURE() << "a negative bubble rise speed was accepted";
+  } catch (const seaflood::core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("floodwater.cfd.bubble_rise_m_s"), std::string::npos)
+        << e.what();
+  }
+}
+
 // The CFD grid's local refinement: off unless set; opening_cell_m above cell_m and an
 // expansion ratio outside (1, 2] refused by key.
 TEST(ShipScenario, CfdRefinementReadsAndRefusesByKey) {

@@ -110,6 +110,17 @@ TEST(TankScenario, OverridesApply) {
   EXPECT_EQ(s.cells[1], 1);  // 2-D
 }
 
+// The bubbles' drift (ns/bubble_drift.hpp): off unless asked, then in the NS case and in
+// resolved.toml.
+TEST(TankScenario, BubbleRiseReachesTheSolverAndResolvedToml) {
+  const auto path = write_case("ok.toml", kMinimal);
+  EXPECT_EQ(read_tank_scenario(path).bubble_drift.slip_speed, 0.0);
+  const auto s = read_tank_scenario(path, {"numerics.bubble_rise_m_s=0.25"});
+  EXPECT_EQ(s.bubble_drift.slip_speed, 0.25);
+  EXPECT_EQ(s.ns_case().bubble_drift.slip_speed, 0.25);
+  EXPECT_NE(resolved_toml(s).find("bubble_rise_m_s = 0.25"), std::string::npos);
+}
+
 TEST(TankScenario, BadInputNamesFileLineKey) {
   const std::string base = kMinimal;
   expect_error(base + "colour = 3\n", 15, "monitor.colour");
@@ -118,6 +129,7 @@ TEST(TankScenario, BadInputNamesFileLineKey) {
   expect_error(probe, 14, "monitor.x");
   expect_error(base + "[numerics]\ncourant = 0.0\n", 16, "numerics.courant");
   expect_error(base + "[numerics]\nair_courant = 1.5\n", 16, "numerics.air_courant");
+  expect_error(base + "[numerics]\nbubble_rise_m_s = -0.1\n", 16, "numerics.bubble_rise_m_s");
   expect_error(base + "[numerics]\npressure_solver = \"gauss\"\n", 16, "numerics.pressure_solver");
   expect_error(base + "[boundaries]\nz_max = \"open\"\n", 16, "boundaries.z_max");
   std::string order = base;
