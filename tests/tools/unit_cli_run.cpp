@@ -1,16 +1,20 @@
 // `seaflood run` on a tank case: a restarted run ends bit-identical to an uninterrupted
-// one; an existing run folder is not overwritten; bad input exits 2 naming file and key.
+// one; an existing run folder is not overwritten; bad input exits 2 naming file and key;
+// tools/mixture_report.py reads the snapshots a run writes.
 #include <gtest/gtest.h>
 
+#include "tests/csv_table.hpp"
 #include "tests/scratch_dir.hpp"
 #include "tests/tools/cli_runner.hpp"
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -66,4 +70,39 @@ TEST(CliRun, BadCaseNamesFileAndKey) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("numerics.scheme"), std::string::npos) << r.output;
   EXPECT_EQ(run("run --help").status, 0);
+}
+
+// tools/mixture_report.py on a small dam break's snapshots: the water it sums from the
+// snapshots is the run's own volume monitor (the same alpha and cell volumes, so to the
+// printed digits), the still column at t = 0 has no mixed cell and the breaking flow has
+// some; a malformed box is refused.
+TEST(CliRun, MixtureReportSumsTheSnapshotsWater) {
+  const auto dir = seaflood::test::scratch_dir("mixture");
+  fs::remove_all(dir);
+  const std::string dam = std::string(SEAFLOOD_SOURCE_DIR) + "/scenarios/dambreak-zhou-2d.toml";
+  ASSERT_EQ(run("run " + dam + " --out " + dir.string() +
+                " --set domain.cells=[40,24] --set output.vtk_every=0.25 --set time.end=0.5")
+                .status,
+            0);
+  const std::string script = std::string(SEAFLOOD_SOURCE_DIR) + "/tools/mixture_report.py";
+  const fs::path table = dir / "mixture.csv";
+  ASSERT_EQ(std::system((script + " " + dir.string() + " --out " + table.string()).c_str()), 0);
+  const auto monitors = seaflood::test::read_csv_table(dir / "monitors.csv");
+  const double volume = monitors.at(monitors.rows.size() - 1, "volume");
+  std::ifstream in(table);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "file,t_s,box,cells,mixed_cells,water_m3,water_in_mixed_m3");
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::istringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  ASSERT_EQ(rows.size(), 3u);  // t = 0, 0.25, 0.5
+  EXPECT_EQ(rows[0][4], "0");
+  EXPECT_GT(std::stoi(rows[2][4]), 0);
+  for (const auto& r : rows) EXPECT_NEAR(std::stod(r[5]), volume, 1e-6 * volume) << r[1];
+  EXPECT_NE(std::system((script + " " + dir.string() + " --box x=0,1 >/dev/null 2>&1").c_str()), 0);
 }
