@@ -15,7 +15,8 @@
 // - for the free barge, the sinkage against the added weight of the water taken in
 //   (-V / A_wp, the barge's 3.2 m^2 waterplane): a load of the floodwater not passed to the
 //   Cummins equation, or passed twice, fails it; and the first stage's asymmetry (R21S fills
-//   before R21P, the barge heels to starboard, thesis Sec. 8.4).
+//   before R21P, the barge heels to starboard, thesis Sec. 8.4);
+// - with the bubble drift, the mixture the jet leaves in DB2 clears (ns/bubble_drift.hpp).
 // The long runs are recorded in docs/validation/cfd-coupling.md and flooding-vof.md.
 #include <gtest/gtest.h>
 
@@ -27,6 +28,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/csv_table.hpp"
 #include "tests/scratch_dir.hpp"
@@ -36,10 +38,11 @@ namespace {
 constexpr double kGravity = 9.81;  // hulls/box-barge/hull.toml
 constexpr double kDraft = 0.5;     // m
 
-// Runs `case_file` with `sets` into a fresh scratch folder; returns the folder and leaves
-// the log beside it.
-std::filesystem::path run_case(const std::string& case_file, const std::string& sets) {
-  auto out = seaflood::test::scratch_dir();
+// Runs `case_file` with `sets` into a fresh scratch folder (the test's, or `name` within it
+// for a test of two runs); returns the folder and leaves the log beside it.
+std::filesystem::path run_case(const std::string& case_file, const std::string& sets,
+                               const std::string& name = "") {
+  auto out = seaflood::test::scratch_dir(name);
   std::filesystem::remove_all(out);
   const std::string command = std::string(SEAFLOOD_CLI) + " run " + SEAFLOOD_SOURCE_DIR +
                               "/scenarios/" + case_file + " --out " + out.string() + " " + sets +
@@ -143,3 +146,46 @@ TEST(BoxBarge, FreeBargeSinksUnderTheWaterItTakesInAndHeelsToTheDamage) {
 }
 
 }  // namespace
+
+// The water/air mixture the damage's jet leaves in DB2, without and with the bubble drift
+// (docs/validation/flooding-vof.md, "Bubble drift"), 2 s on the grid of the first test,
+// counted by tools/mixture_report.py from the runs' snapshots (cells of 0.02 < alpha < 0.98).
+// Without the drift the one-fluid model keeps the air the jet carries down: nearly all of
+// DB2 is mixed (measured 2,284 of its 2,520 cells), as all of it is from 3 s on. With it the
+// air rises out of all but the jet's column and the rows at the surface (807). Half is a
+// wide margin between the two; a drift that did not reach the solver, or moved no water,
+// fails it. The inflow is set by the head, not by the mixing: within 2% (measured 0.17%).
+TEST(BoxBarge, BubbleDriftClearsTheMixtureTheJetLeavesInDB2) {
+  const std::string sets =
+      "--set time.end=2 --set floodwater.cfd.opening_cell_m=0.025 "
+      "--set floodwater.cfd.cell_m=0.075 --set time.vtk_every=2 ";
+  const auto off = run_case("flooding-box-barge-fixed.toml", sets, "off");
+  const auto on = run_case("flooding-box-barge-fixed.toml",
+                           sets + "--set floodwater.cfd.bubble_rise_m_s=0.25", "on");
+  auto mixed_in_db2 = [](const std::filesystem::path& out) {
+    const std::string table = out.string() + "-mixture.csv";
+    const std::string command = std::string(SEAFLOOD_SOURCE_DIR) + "/tools/mixture_report.py " +
+                                (out / "vtk" / "fields_000001.vtr").string() + " --compartments " +
+                                SEAFLOOD_SOURCE_DIR + "/hulls/box-barge/compartments.toml --out " +
+                                table;
+    EXPECT_EQ(std::system(command.c_str()), 0) << command;
+    std::ifstream in(table);
+    for (std::string line; std::getline(in, line);) {
+      std::vector<std::string> cells;
+      std::istringstream ss(line);
+      for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+      if (cells.size() == 7 && cells[2] == "DB2") return std::stoi(cells[4]);
+    }
+    ADD_FAILURE() << "no DB2 row in " << table;
+    return -1;
+  };
+  const int without = mixed_in_db2(off), with = mixed_in_db2(on);
+  std::printf("DB2's mixed cells at 2 s: %d without the drift, %d with it\n", without, with);
+  EXPECT_GT(without, 2000);  // of 2,520: the emulsion
+  EXPECT_LT(with, without / 2);
+  const auto f_off = seaflood::test::read_csv_table(off / "flooding.csv");
+  const auto f_on = seaflood::test::read_csv_table(on / "flooding.csv");
+  const double in_off = f_off.at(f_off.rows.size() - 1, "damage_case01_db2_bottom.volume_m3");
+  const double in_on = f_on.at(f_on.rows.size() - 1, "damage_case01_db2_bottom.volume_m3");
+  EXPECT_NEAR(in_on, in_off, 0.02 * in_off);
+}
