@@ -51,7 +51,7 @@ struct BubbleDrift {
 //   bound of pure water or air counts as pure. Upright (h = 0) the flux is the plain one.
 //   Measured: a 2-D tank tilted by 3 and 20 deg, the level face weight, stays at rest to
 //   round-off with the drift on (tests/ns/verification_bubble_drift.cpp); without this
-//   its currents reach 0.05 and 0.36 m/s.
+//   its currents reach 0.04 and 0.36 m/s.
 class BubbleDriftTransport {
  public:
   BubbleDriftTransport(const RectilinearGrid& grid, const FaceTopology& faces);
