@@ -230,6 +230,10 @@ TEST(BubbleDrift, TheSolverRefusesANegativeOrAbsurdSlip) {
   EXPECT_THROW(Solver{c}, std::invalid_argument);
   c.bubble_drift.slip_speed = std::nan("");
   EXPECT_THROW(Solver{c}, std::invalid_argument);
+  c.bubble_drift.slip_speed = 10.0;  // bubbles rise at tenths of a metre a second
+  EXPECT_THROW(Solver{c}, std::invalid_argument);
+  c.bubble_drift.slip_speed = 0.25;
+  EXPECT_NO_THROW(Solver{c});
 }
 
 }  // namespace
