@@ -116,18 +116,19 @@ TEST(BubbleDrift, FollowsTheGravitysDirection) {
 // 0.25 m/s the layer has cleared by 0.2 / 0.25 = 0.8 s: by 1.5 s the water stands 0.2 m deep
 // within a cell, sharp, and the tank is at rest (the drift keeps the mixture's volume flux, so
 // it drives no flow in a column). Without the drift the mixture stands.
-TEST(BubbleDrift, AnEmulsionInAClosedTankSettles) {
-  auto make = [](double slip) {
-    NsCase c{RectilinearGrid::uniform({0, 0, 0}, {0.4, 1.0, 0.4}, {20, 1, 20})};
-    c.initial_water = [](const Eigen::Vector3d& p) {
-      return p.z() < 0.1 ? 1.0 : p.z() < 0.3 ? 0.5 : 0.0;
-    };
-    c.initial_subsamples = 1;
-    c.time_step.max_step = 0.005;
-    c.bubble_drift.slip_speed = slip;
-    return c;
+NsCase emulsion_tank(double slip) {
+  NsCase c{RectilinearGrid::uniform({0, 0, 0}, {0.4, 1.0, 0.4}, {20, 1, 20})};
+  c.initial_water = [](const Eigen::Vector3d& p) {
+    return p.z() < 0.1 ? 1.0 : p.z() < 0.3 ? 0.5 : 0.0;
   };
-  Solver with(make(0.25)), without(make(0.0));
+  c.initial_subsamples = 1;
+  c.time_step.max_step = 0.005;
+  c.bubble_drift.slip_speed = slip;
+  return c;
+}
+
+TEST(BubbleDrift, AnEmulsionInAClosedTankSettles) {
+  Solver with(emulsion_tank(0.25)), without(emulsion_tank(0.0));
   const double volume0 = water_inventory(with.grid(), with.fields().alpha).volume;
   with.advance_to(1.5);
   without.advance_to(1.5);
@@ -202,14 +203,8 @@ TEST(BubbleDrift, StillWaterObliqueToTheGridStaysAtRest) {
 // where without the drift 225 are.
 TEST(BubbleDrift, AnEmulsionUnderObliqueGravitySettlesToo) {
   auto mixed_cells = [](double slip) {
-    NsCase c{RectilinearGrid::uniform({0, 0, 0}, {0.4, 1.0, 0.4}, {20, 1, 20})};
-    c.initial_water = [](const Eigen::Vector3d& p) {
-      return p.z() < 0.1 ? 1.0 : p.z() < 0.3 ? 0.5 : 0.0;
-    };
-    c.initial_subsamples = 1;
-    c.time_step.max_step = 0.005;
+    NsCase c = emulsion_tank(slip);
     c.gravity = tilted_gravity(3.0);
-    c.bubble_drift.slip_speed = slip;
     Solver solver(c);
     solver.advance_to(3.0);
     int mixed = 0;
